@@ -15,10 +15,10 @@ function(deckhand_add_library name)
   set_target_properties(deckhand_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
 
-# deckhand_add_test(<name> SOURCES ... DEPS ... [LABELS ...] [TIMEOUT s])
+# deckhand_add_test(<name> SOURCES ... DEPS ... [LABELS ...] [TIMEOUT s] [SERIAL])
 # One GoogleTest executable; every TEST in it is registered with ctest.
 function(deckhand_add_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_compile_options(${name} PRIVATE ${DECKHAND_WARNINGS})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
@@ -28,9 +28,15 @@ function(deckhand_add_test name)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
+  # SERIAL: timing-sensitive real-time tests that must not share the two cores with
+  # another test (ctest -j2 runs them alone).
+  set(serial FALSE)
+  if(ARG_SERIAL)
+    set(serial TRUE)
+  endif()
   include(GoogleTest)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}")
+    PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}" RUN_SERIAL ${serial})
 endfunction()
 
 # deckhand_add_executable(<name> SOURCES ... DEPS ...)

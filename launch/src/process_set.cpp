@@ -43,6 +43,11 @@ pid_t ProcessSet::start(const ProcessSpec& spec) {
     if (eq != std::string::npos) env[kv.substr(0, eq)] = kv.substr(eq + 1);
   }
   for (const auto& [k, v] : spec.env) env[k] = v;
+  if (auto d = env.find("DECKHAND_DOMAIN_ID"); d != env.end()) {
+    char* end = nullptr;
+    const unsigned long id = std::strtoul(d->second.c_str(), &end, 10);
+    if (end != d->second.c_str() && *end == '\0') domains_.insert(static_cast<std::uint32_t>(id));
+  }
   std::vector<std::string> env_strings;
   for (const auto& [k, v] : env) env_strings.push_back(k + "=" + v);
   std::vector<char*> envp;
@@ -129,7 +134,11 @@ void ProcessSet::stop_all(std::chrono::milliseconds grace) {
       }
     }
   }
-  if (!children_.empty()) dds::remove_stale_shm_files();
+  if (children_.empty()) return;
+  // Every child of these domains is gone: their port files are orphans now (Fast DDS keeps a
+  // port file after a clean shutdown for reuse, and a later run of the domain would match it).
+  if (domains_.empty()) dds::remove_stale_shm_files();
+  for (std::uint32_t d : domains_) dds::remove_domain_shm_files(d);
 }
 
 std::string process_bin_dir() {

@@ -62,7 +62,8 @@ class CycloneInterop : public ::testing::Test {
     // (only files no live process holds: other DDS tests may be running).
     for (auto it = children_.rbegin(); it != children_.rend(); ++it) (*it)->stop();
     children_.clear();
-    deckhand::dds::remove_stale_shm_files();
+    // Every participant of this test's domain is gone: its orphan port files too.
+    deckhand::dds::remove_domain_shm_files(static_cast<std::uint32_t>(std::stoul(kDomainId)));
   }
 
   ChildProcess& start(const std::string& log_name, std::vector<std::string> argv) {

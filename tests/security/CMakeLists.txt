@@ -7,6 +7,7 @@ deckhand_add_test(security_tests
   DEPS deckhand::dds
   LABELS dds
   TIMEOUT 240
+  SERIAL
 )
 add_dependencies(security_tests sim_core tire_service rsd_injector)
 target_compile_definitions(security_tests PRIVATE

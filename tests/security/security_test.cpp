@@ -24,6 +24,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <set>
 #include <memory>
 #include <regex>
 #include <sstream>
@@ -200,6 +201,7 @@ class DdsSecurity : public ::testing::Test {
   void TearDown() override {
     children_.clear();  // SIGTERM, then SIGKILL, and reap
     deckhand::dds::remove_stale_shm_files();
+    for (std::uint32_t d : domains_) deckhand::dds::remove_domain_shm_files(d);
   }
 
   // Environment of a child on `domain`: secure with `identity` from `dir`, or plain.
@@ -219,6 +221,7 @@ class DdsSecurity : public ::testing::Test {
                                                    "DECKHAND_DDS_IDENTITY", "DECKHAND_DDS_INTERFACES",
                                                    "DECKHAND_DISCOVERY_SERVER", "ROS_DISCOVERY_SERVER"};
     const std::string log = (root() / (test_name() + "_" + name + ".log")).string();
+    if (auto d = e.find("DECKHAND_DOMAIN_ID"); d != e.end()) domains_.insert(static_cast<std::uint32_t>(std::stoul(d->second)));
     children_.push_back(std::make_unique<ChildProcess>(argv, e, unset, log));
     EXPECT_TRUE(children_.back()->started()) << "cannot start " << argv[0];
     return *children_.back();
@@ -288,6 +291,7 @@ class DdsSecurity : public ::testing::Test {
 
  private:
   std::vector<std::unique_ptr<ChildProcess>> children_;
+  std::set<std::uint32_t> domains_;  // of the children started (their orphan ports go in TearDown)
 };
 
 // --- the secured processes work normally with an authorised controller.

@@ -1,16 +1,19 @@
 // ProcessSet: the child processes of a local Deckhand system (sim_core, tire_service,
 // rsd_controller, ...), started with posix_spawn into one DDS domain and stopped together.
 // Stop = SIGTERM to every child still running, SIGKILL after a grace period, then removal of
-// the Fast DDS shared-memory files no live process holds (dds::remove_stale_shm_files), so a
-// run -- also a failed test -- leaves nothing behind. The destructor stops what still runs.
+// the Fast DDS shared-memory files no live process holds and of the orphan port files of the
+// children's DDS domains (DECKHAND_DOMAIN_ID of their environment; dds::remove_domain_shm_files),
+// so a run -- also a failed test -- leaves nothing behind. The destructor stops what still runs.
 // Used by `deckhand launch` and by the multi-process tests.
 #pragma once
 
 #include <sys/types.h>
 
 #include <chrono>
+#include <cstdint>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -58,6 +61,7 @@ class ProcessSet {
     ProcessExit exit;
   };
   std::map<pid_t, Child> children_;
+  std::set<std::uint32_t> domains_;   // DDS domains the children joined
 };
 
 // Directory of the Deckhand process executables (sim_core, tire_service, rsd_controller):
