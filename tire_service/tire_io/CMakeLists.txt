@@ -5,5 +5,6 @@ deckhand_add_library(tire_io
     src/tir_magic_formula.cpp
     src/tire_yaml.cpp
     src/tire_loader.cpp
-  PUBLIC_DEPS deckhand::tire_model deckhand::config
+    src/tire_sanity.cpp
+  PUBLIC_DEPS deckhand::tire_model deckhand::config deckhand::plausible
 )

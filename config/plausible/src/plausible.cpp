@@ -20,6 +20,7 @@ constexpr std::array<QuantityInfo, static_cast<std::size_t>(Quantity::kCount_)> 
     {"stiffness", "N/m", 0.0, 1e10, false, "steel-on-steel contact is about 1e9 N/m"},
     {"rotational stiffness", "N m/rad", 0.0, 1e10, false, "tire torsional stiffnesses are about 1e4 N m/rad"},
     {"damping", "N s/m", 0.0, 1e9, false, "tire and probe dampings are under 1e6 N s/m"},
+    {"tire slip stiffness", "N/rad", -1e9, 1e9, false, "an aircraft tire's cornering stiffness is about 1e6 N/rad"},
     {"rotational damping", "N m s/rad", 0.0, 1e9, false, "castor dampings are under 1e4 N m s/rad"},
     {"friction coefficient", "", 0.0, 3.0, false, "rubber on any deck or road is below 2"},
     {"duration", "s", 0.0, 1e5, true, "a deck-handling session is minutes; 1e5 s is 28 hours"},

@@ -8,6 +8,10 @@
 #include "deckhand/tire_io/tir_magic_formula.hpp"
 #include "deckhand/tire_io/tir_reader.hpp"
 #include "deckhand/tire_io/tire_file_error.hpp"
+#include "deckhand/tire_io/tire_loader.hpp"
+
+#include <fstream>
+#include <sstream>
 
 namespace deckhand::tire_io {
 namespace {
@@ -153,6 +157,69 @@ TEST(TirMagicFormula, WriteThenReadIsExact) {
     }
     std::remove(path.c_str());
   }
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string write_text(const std::string& name, const std::string& text) {
+  const std::string path = std::string(::testing::TempDir()) + "/" + name;
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+TEST(TirReader, NanInfAndHexValuesAreNotNumbers) {
+  for (const char* v : {"nan", "NaN", "inf", "-inf", "infinity", "0x1p3", "1e999", "1.5abc"}) {
+    const auto e = expect_error([&] { parse_tir_magic_formula(minimal(std::string("[LATERAL_COEFFICIENTS]\nPDY1 = ") + v + "\n"), "v.tir"); });
+    EXPECT_EQ(e.key(), "PDY1") << v;
+    EXPECT_EQ(e.line(), 8) << v;
+  }
+}
+
+TEST(TirReader, AbsurdFiniteValuesNameTheKeyAndTheAllowedRange) {
+  const auto e = expect_error([] { parse_tir_magic_formula(minimal("[LATERAL_COEFFICIENTS]\nPDY1 = 1e308\n"), "a.tir"); });
+  EXPECT_EQ(e.key(), "PDY1");
+  EXPECT_NE(std::string(e.what()).find("[-1e+06, 1e+06]"), std::string::npos) << e.what();
+  const auto load = expect_error([] { parse_tir_magic_formula("[VERTICAL]\nFNOMIN = 1e9\n[DIMENSION]\nUNLOADED_RADIUS = 0.3\n", "l.tir"); });
+  EXPECT_EQ(load.key(), "FNOMIN");
+  EXPECT_NE(std::string(load.what()).find("normal load"), std::string::npos) << load.what();
+  // "0 = not given" in a key whose neutral value is 0 stays accepted (files write MASS = 0).
+  EXPECT_NO_THROW(parse_tir_magic_formula(minimal("[INERTIA]\nMASS = 0\n"), "m.tir"));
+}
+
+TEST(TirReader, TruncatedFileIsRefusedByTheLoaderNamingAMissingKey) {
+  // The shipped main-wheel file cut after its first 60 lines: the force coefficients are gone.
+  const std::string full = read_text(std::string(DECKHAND_SOURCE_DIR) + "/data/tires/seahawk_main.tir");
+  std::istringstream in(full);
+  std::string cut, line;
+  for (int i = 0; i < 60 && std::getline(in, line); ++i) cut += line + "\n";
+  const std::string path = write_text("truncated.tir", cut);
+  EXPECT_NO_THROW(read_tir_magic_formula(path));  // as written: what it has
+  const auto e = expect_error([&] { load_tire_data(path); });
+  EXPECT_EQ(e.file(), path);
+  EXPECT_NE(std::string(e.what()).find("required key missing"), std::string::npos) << e.what();
+  EXPECT_FALSE(e.key().empty());
+  EXPECT_NO_THROW(load_tire_data(write_text("full.tir", full)));
+}
+
+TEST(TirReader, ZeroPeakFrictionIsRefusedByTheLoader) {
+  std::string text = read_text(std::string(DECKHAND_SOURCE_DIR) + "/data/tires/seahawk_main.tir");
+  const auto at = text.find("\nPDY1 ");
+  ASSERT_NE(at, std::string::npos);
+  const auto eol = text.find('\n', at + 1);
+  text.replace(at, eol - at, "\nPDY1 = 0");
+  const auto e = expect_error([&] { load_tire_data(write_text("zero_pdy1.tir", text)); });
+  EXPECT_NE(std::string(e.what()).find("PDY1"), std::string::npos) << e.what();
+}
+
+TEST(TirReader, DuplicateSectionNamesBothLines) {
+  const auto e = expect_error([] { TirFile::parse("[A]\nK = 1\n[B]\n[a]\n", "dup.tir"); });
+  EXPECT_EQ(e.line(), 4);
+  EXPECT_NE(std::string(e.what()).find("first at line 1"), std::string::npos) << e.what();
 }
 
 }  // namespace

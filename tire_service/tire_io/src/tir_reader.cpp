@@ -1,9 +1,11 @@
 #include "deckhand/tire_io/tir_reader.hpp"
 
 #include <cctype>
-#include <cstdlib>
+#include <charconv>
+#include <cmath>
 #include <fstream>
 #include <sstream>
+#include <unordered_map>
 
 #include "deckhand/tire_io/tire_file_error.hpp"
 
@@ -34,11 +36,25 @@ bool is_key(std::string_view k) {
   return true;
 }
 
+std::string upper(std::string_view s) {
+  std::string u(s);
+  for (char& c : u) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return u;
+}
+
+// A decimal number (optional sign, digits, point, exponent), nothing else: no hex, no
+// 'nan' or 'inf' (from_chars would take them), no trailing text.
 bool parse_double(const std::string& s, double& out) {
   if (s.empty()) return false;
-  char* end = nullptr;
-  out = std::strtod(s.c_str(), &end);
-  return end == s.c_str() + s.size();
+  const char* first = s.data();
+  const char* last = s.data() + s.size();
+  if (*first == '+') ++first;  // from_chars rejects a leading '+'
+  if (first == last || !(std::isdigit(static_cast<unsigned char>(*first)) || *first == '-' || *first == '.')) return false;
+  for (const char* c = first; c != last; ++c) {
+    if (std::isalpha(static_cast<unsigned char>(*c)) && *c != 'e' && *c != 'E') return false;
+  }
+  const auto res = std::from_chars(first, last, out);
+  return res.ec == std::errc() && res.ptr == last;
 }
 
 // A table row: whitespace-separated numbers only.
@@ -70,6 +86,9 @@ TirFile TirFile::parse(const std::string& text, const std::string& file_name) {
   std::istringstream in(text);
   std::string raw;
   int line_no = 0;
+  // Upper-cased names -> first line, for the duplicate checks (linear in the file length).
+  std::unordered_map<std::string, int> section_lines;
+  std::unordered_map<std::string, int> key_lines;  // of the current section
   while (std::getline(in, raw)) {
     ++line_no;
     if (!raw.empty() && raw.back() == '\r') raw.pop_back();
@@ -82,11 +101,10 @@ TirFile TirFile::parse(const std::string& text, const std::string& file_name) {
         throw TireFileError(file_name, line_no, "", "malformed section header '" + line + "'");
       const std::string name = trim(line.substr(1, close - 1));
       if (!is_key(name)) throw TireFileError(file_name, line_no, "", "malformed section name '" + name + "'");
-      for (const auto& s : f.sections_) {
-        if (iequals(s.name, name))
-          throw TireFileError(file_name, line_no, name,
-                              "duplicate section (first at line " + std::to_string(s.line) + ")");
-      }
+      const auto [it, fresh] = section_lines.emplace(upper(name), line_no);
+      if (!fresh)
+        throw TireFileError(file_name, line_no, name, "duplicate section (first at line " + std::to_string(it->second) + ")");
+      key_lines.clear();
       f.sections_.push_back(TirSection{name, line_no, {}, {}});
       continue;
     }
@@ -121,11 +139,10 @@ TirFile TirFile::parse(const std::string& text, const std::string& file_name) {
         throw TireFileError(file_name, line_no, key, "malformed value '" + e.value + "'");
     }
     TirSection& sec = f.sections_.back();
-    for (const auto& other : sec.entries) {
-      if (iequals(other.key, key))
-        throw TireFileError(file_name, line_no, key,
-                            "duplicate key in [" + sec.name + "] (first at line " + std::to_string(other.line) + ")");
-    }
+    const auto [it, fresh] = key_lines.emplace(upper(key), line_no);
+    if (!fresh)
+      throw TireFileError(file_name, line_no, key,
+                          "duplicate key in [" + sec.name + "] (first at line " + std::to_string(it->second) + ")");
     sec.entries.push_back(std::move(e));
   }
   return f;
@@ -160,6 +177,8 @@ double TirFile::number(const TirEntry& entry) const {
   double v = 0.0;
   if (entry.quoted || !parse_double(entry.value, v))
     throw TireFileError(file_name_, entry.line, entry.key, "expected a number, got '" + entry.value + "'");
+  if (!std::isfinite(v))
+    throw TireFileError(file_name_, entry.line, entry.key, "'" + entry.value + "' is beyond the range of a double");
   return v;
 }
 

@@ -2,6 +2,7 @@
 
 #include "deckhand/tire_io/tir_magic_formula.hpp"
 #include "deckhand/tire_io/tire_file_error.hpp"
+#include "deckhand/tire_io/tire_sanity.hpp"
 #include "deckhand/tire_io/tire_yaml.hpp"
 #include "deckhand/tire_model/mf_from_properties.hpp"
 
@@ -15,7 +16,7 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 tire_model::TireData load_tire_data(const std::string& path) {
   tire_model::TireData data;
   if (ends_with(path, ".tir") || ends_with(path, ".TIR")) {
-    data.mf = read_tir_magic_formula(path);
+    data.mf = read_tir_magic_formula(path, TirCompleteness::kForceModel);
     data.properties = tire_model::properties_from_mf_coefficients(data.mf);
     data.properties.source = path;
   } else if (ends_with(path, ".yaml") || ends_with(path, ".yml")) {
@@ -24,6 +25,7 @@ tire_model::TireData load_tire_data(const std::string& path) {
   } else {
     throw TireFileError(path, 0, "", "unknown tire file type (expected .tir or .yaml)");
   }
+  check_tire_gives_forces(data, path);
   return data;
 }
 

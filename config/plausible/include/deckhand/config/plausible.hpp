@@ -34,6 +34,7 @@ enum class Quantity : std::uint8_t {
   kStiffness_N_per_m,   // translational stiffnesses
   kRotationalStiffness_Nm_per_rad,
   kDamping_Ns_per_m,    // translational damping
+  kSlipStiffness_N,     // tire cornering, camber, slip stiffnesses (N/rad or N per unit slip)
   kRotationalDamping_Nms_per_rad,
   kFriction,            // friction coefficient mu
   kDuration_s,          // length of a run, a record, a leg

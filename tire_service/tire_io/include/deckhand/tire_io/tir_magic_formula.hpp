@@ -8,6 +8,12 @@
 //  - Each coefficient is taken from its usual section; if absent there, from any other section
 //    (older files place some keys elsewhere).
 //  - Required: FNOMIN > 0, UNLOADED_RADIUS > 0. TYRESIDE must be LEFT, RIGHT or SYMMETRIC.
+//    With TirCompleteness::kForceModel (what load_tire_data asks for) also the keys the
+//    force curves cannot do without (PCY1, PDY1, PKY1, PKY2, PCX1, PDX1, PKX1, QBZ1, QCZ1,
+//    QDZ1): a truncated file is refused instead of giving zero or NaN forces.
+//  - Numbers are plain decimals (no 'nan', 'inf', hex) within the plausible range of their
+//    quantity (config/plausible.hpp: loads, sizes, masses, stiffnesses ... by key; every
+//    other coefficient |c| <= 1e6). A 0 in a key whose neutral value is 0 means "not given".
 //  - [DECKHAND] REFERENCE_MU (> 0): friction of the surface the data describe; 1.0 if absent.
 //    Other [DECKHAND] keys carry data-sheet properties MF 6.1 has no key for (spin relaxation
 //    length, low-speed damping, ply steer, ...); other programs ignore the section.
@@ -21,12 +27,17 @@
 
 namespace deckhand::tire_io {
 
+// How complete a file must be: kAsWritten takes what it has (neutral defaults for the
+// rest); kForceModel also requires the force-curve keys listed above.
+enum class TirCompleteness { kAsWritten, kForceModel };
+
 // Throws TireFileError naming file, line and key.
-tire_model::MagicFormulaCoefficients read_tir_magic_formula(const std::string& path);
+tire_model::MagicFormulaCoefficients read_tir_magic_formula(const std::string& path,
+                                                            TirCompleteness completeness = TirCompleteness::kAsWritten);
 
 // Same, from text already in memory (`file_name` for error messages).
-tire_model::MagicFormulaCoefficients parse_tir_magic_formula(const std::string& text,
-                                                             const std::string& file_name);
+tire_model::MagicFormulaCoefficients parse_tir_magic_formula(const std::string& text, const std::string& file_name,
+                                                             TirCompleteness completeness = TirCompleteness::kAsWritten);
 
 // The .tir text for `coeffs`. `header_comment` (may span lines) is written as '$' comments
 // at the top.

@@ -1,6 +1,8 @@
 // Loads a tire by file: a .tir property file (Magic Formula coefficients; the data-sheet
 // properties are derived from them) or a YAML tire file (data-sheet properties; the MF
-// coefficients are derived). Throws TireFileError naming file, line and key.
+// coefficients are derived). A .tir file must hold the force-curve coefficients
+// (TirCompleteness::kForceModel), and the tire must give forces (tire_sanity.hpp).
+// Throws TireFileError naming file, line and key.
 #pragma once
 
 #include <string>
