@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <sstream>
 #include <unordered_map>
@@ -55,6 +56,10 @@ YamlMap YamlMap::from_root(const YAML::Node& root, const std::string& file) {
 }
 
 YamlMap YamlMap::load_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec)) {
+    throw ConfigError(path, 0, "", "not a regular file");
+  }
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);

@@ -262,10 +262,33 @@ TEST(Diagnose, ParallelScreeningGivesTheSameAnswer) {
 TEST(Diagnose, RejectsBadInput) {
   wb::DiagnoseProblem p;
   EXPECT_THROW(wb::diagnose(p), std::invalid_argument);
-  p.baseline_residual = Eigen::VectorXd::Ones(3);
+  p.baseline_residual = Eigen::VectorXd::Ones(100);
   p.candidates.push_back({"x", "", {{"a", "", 1.0, 0.0, 0.5}}, [](const std::vector<double>&, Eigen::VectorXd& r) {
-                            r = Eigen::VectorXd::Ones(3);
+                            r = Eigen::VectorXd::Ones(100);
                             return true;
                           }});
   EXPECT_THROW(wb::diagnose(p), std::invalid_argument);  // lower > upper
+}
+
+TEST(Diagnose, RefusesAVerdictFromTooFewResiduals) {
+  // Two residuals are always "within noise": a verdict needs kMinDiagnoseResiduals.
+  wb::DiagnoseProblem p;
+  p.baseline_residual = Eigen::VectorXd::Constant(2, 5.0);
+  p.candidates.push_back({"x", "", {{"a", "", 0.0, 1.0, 0.5}}, [](const std::vector<double>&, Eigen::VectorXd& r) {
+                            r = Eigen::VectorXd::Zero(2);
+                            return true;
+                          }});
+  try {
+    wb::diagnose(p);
+    FAIL() << "a verdict from two residuals";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("at least " + std::to_string(wb::kMinDiagnoseResiduals)), std::string::npos)
+        << e.what();
+  }
+  p.baseline_residual = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(wb::kMinDiagnoseResiduals), 5.0);
+  p.candidates.front().residuals = [](const std::vector<double>&, Eigen::VectorXd& r) {
+    r = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(wb::kMinDiagnoseResiduals));
+    return true;
+  };
+  EXPECT_NO_THROW(wb::diagnose(p));
 }

@@ -53,6 +53,9 @@ CompareResult compare(const Measurement& measured, const ModelRun& model, const 
     cc.error.resize(cc.measured.size());
     for (std::size_t i = 0; i < cc.error.size(); ++i) {
       cc.error[i] = (std::isfinite(cc.model[i]) && std::isfinite(cc.measured[i])) ? cc.model[i] - cc.measured[i] : kNaN;
+      if (std::isfinite(cc.measured[i]) && !std::isfinite(cc.model[i])) {
+        if (cc.model_missing++ == 0) cc.first_missing_s = measured.time_s[i];
+      }
     }
     cc.metrics = channel_metrics(cc.measured, cc.model, measured.noise_sigma(c->column));
     cc.metrics.column = c->column;
@@ -79,6 +82,26 @@ CompareResult compare(const Measurement& measured, const ModelRun& model, const 
     }
   }
   out.windows = worst_windows(out.time_s, out.energy_density, out.phases, options.windows);
+  return out;
+}
+
+std::vector<std::string> comparison_problems(const CompareResult& r) {
+  std::vector<std::string> out;
+  if (r.channels.empty()) out.push_back("no measured output channel is produced by the model: nothing was compared");
+  for (const auto& c : r.channels) {
+    const auto& m = c.metrics;
+    if (c.model_missing > 0) {
+      out.push_back(c.column + ": the model has no finite value at " + std::to_string(c.model_missing) + " of the " +
+                    std::to_string(c.model_missing + m.samples) + " measured samples (first at t = " +
+                    std::to_string(c.first_missing_s) + " s)");
+    }
+    if (m.samples < kMinCompareSamples) {
+      out.push_back(c.column + ": " + std::to_string(m.samples) + " samples with both model and measurement; metrics need at least " +
+                    std::to_string(kMinCompareSamples));
+    } else if (!std::isfinite(m.rms) || !std::isfinite(m.max_abs_error) || !std::isfinite(m.bias)) {
+      out.push_back(c.column + ": non-finite error metric (RMS " + std::to_string(m.rms) + ")");
+    }
+  }
   return out;
 }
 

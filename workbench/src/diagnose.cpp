@@ -176,6 +176,11 @@ double cosine(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
 DiagnoseResult diagnose(const DiagnoseProblem& problem, const DiagnoseOptions& opt) {
   const Eigen::VectorXd& r0 = problem.baseline_residual;
   if (r0.size() == 0 || !r0.allFinite()) throw std::invalid_argument("diagnose: empty or non-finite baseline residual");
+  if (static_cast<std::size_t>(r0.size()) < opt.min_residuals) {
+    throw std::invalid_argument("diagnose: " + std::to_string(r0.size()) + " weighted residuals; a verdict needs at least " +
+                                std::to_string(opt.min_residuals) +
+                                " (longer or denser measurements, or more measured output channels)");
+  }
   if (!problem.phases.empty() && problem.phases.size() != static_cast<std::size_t>(r0.size())) {
     throw std::invalid_argument("diagnose: phases length differs from the residual length");
   }

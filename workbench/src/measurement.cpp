@@ -10,6 +10,7 @@
 #include <limits>
 #include <sstream>
 
+#include "deckhand/config/plausible.hpp"
 #include "deckhand/config/yaml_reader.hpp"
 
 namespace deckhand::workbench {
@@ -66,51 +67,71 @@ bool unit_fits(Dimension d, const std::string& unit) {
   return false;
 }
 
-std::string trim(std::string_view s) {
+std::string_view trim_view(std::string_view s) {
   std::size_t b = 0;
   std::size_t e = s.size();
   while (b < e && (s[b] == ' ' || s[b] == '\t' || s[b] == '\r')) ++b;
   while (e > b && (s[e - 1] == ' ' || s[e - 1] == '\t' || s[e - 1] == '\r')) --e;
-  return std::string(s.substr(b, e - b));
+  return s.substr(b, e - b);
 }
 
-std::vector<std::string> split_cells(const std::string& line) {
-  std::vector<std::string> cells;
+// Cells of one line, trimmed, into `cells` (reused: no allocation per row once grown).
+void split_cells(std::string_view line, std::vector<std::string_view>& cells) {
+  cells.clear();
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = line.find(',', start);
-    if (comma == std::string::npos) {
-      cells.push_back(trim(std::string_view(line).substr(start)));
-      break;
+    if (comma == std::string_view::npos) {
+      cells.push_back(trim_view(line.substr(start)));
+      return;
     }
-    cells.push_back(trim(std::string_view(line).substr(start, comma - start)));
+    cells.push_back(trim_view(line.substr(start, comma - start)));
     start = comma + 1;
   }
-  return cells;
 }
 
-// Parses one numeric cell; throws for non-numbers and for NaN/inf.
-double parse_cell(const std::string& cell, const std::string& file, int line, int column,
-                  const std::string& header) {
-  std::string low = cell;
-  std::transform(low.begin(), low.end(), low.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  const std::string where = " in column '" + header + "'";
-  if (low.find("nan") != std::string::npos || low.find("inf") != std::string::npos) {
-    throw MeasurementError(file, line, column,
-                           "'" + cell + "' is not a finite number" + where +
-                               " (leave the cell empty for 'not measured')");
+// Quantity of a channel's values in its canonical unit (plausible.hpp).
+config::Quantity quantity_of(const ChannelInfo& info) {
+  using config::Quantity;
+  switch (info.dimension) {
+    case Dimension::Length: return info.name.substr(0, 4) == "defl" ? Quantity::kDeflection_m : Quantity::kPosition_m;
+    case Dimension::Speed: return Quantity::kSpeed_mps;
+    case Dimension::Force: return Quantity::kForce_N;
+    case Dimension::Torque: return Quantity::kTorque_Nm;
+    case Dimension::Angle: return info.name.substr(0, 4) == "deck" ? Quantity::kDeckAngle_deg : Quantity::kAngle_deg;
+    case Dimension::AngleRate: return Quantity::kAngleRate_degps;
+    case Dimension::Time: return Quantity::kTime_s;
+    case Dimension::Dimensionless: return Quantity::kFriction;
+  }
+  return Quantity::kForce_N;
+}
+
+// Parses one numeric cell; throws for non-numbers, NaN/inf and values outside the
+// plausible range of `q` (checked after `scale`, the conversion to the canonical unit).
+double parse_cell(std::string_view cell, const std::string& file, int line, int column, const std::string& header,
+                  config::Quantity q, double scale) {
+  const std::string where = " in column '" + std::string(header) + "'";
+  for (const char c : cell) {
+    if (c == 'n' || c == 'N' || c == 'i' || c == 'I') {
+      throw MeasurementError(file, line, column,
+                             "'" + std::string(cell) + "' is not a finite number" + where +
+                                 " (leave the cell empty for 'not measured')");
+    }
   }
   double v = 0.0;
   const char* first = cell.data();
   const char* last = cell.data() + cell.size();
   if (!cell.empty() && *first == '+') ++first;  // from_chars rejects a leading '+'
   const auto res = std::from_chars(first, last, v);
-  if (res.ec != std::errc() || res.ptr != last) {
-    throw MeasurementError(file, line, column, "'" + cell + "' is not a number" + where);
+  if (res.ec == std::errc::result_out_of_range) {
+    throw MeasurementError(file, line, column, "'" + std::string(cell) + "' is beyond the range of a double" + where);
   }
-  if (!std::isfinite(v)) {
-    throw MeasurementError(file, line, column, "'" + cell + "' is out of range" + where);
+  if (res.ec != std::errc() || res.ptr != last || first == last) {
+    throw MeasurementError(file, line, column, "'" + std::string(cell) + "' is not a number" + where);
+  }
+  v *= scale;
+  if (const auto bad = config::check(q, v)) {
+    throw MeasurementError(file, line, column, "'" + std::string(cell) + "'" + where + ": " + config::describe(*bad));
   }
   return v;
 }
@@ -119,6 +140,7 @@ double parse_cell(const std::string& cell, const std::string& file, int line, in
 struct ColumnPlan {
   int channel_index = -1;  // -1 = ignored
   double scale = 1.0;      // to the canonical unit
+  config::Quantity quantity = config::Quantity::kForce_N;
 };
 
 std::string format_double(double v) {
@@ -126,6 +148,22 @@ std::string format_double(double v) {
   char buf[64];
   const auto res = std::to_chars(buf, buf + sizeof(buf), v);  // shortest round-trip form
   return std::string(buf, res.ptr);
+}
+
+// Quantity of a channel's noise sigma (> 0, at most the channel's own scale).
+config::Quantity noise_quantity(const ChannelInfo& info) {
+  using config::Quantity;
+  switch (info.dimension) {
+    case Dimension::Length: return Quantity::kNoiseLength_m;
+    case Dimension::Speed: return Quantity::kNoiseSpeed_mps;
+    case Dimension::Force: return Quantity::kNoiseForce_N;
+    case Dimension::Torque: return Quantity::kNoiseTorque_Nm;
+    case Dimension::Angle: return Quantity::kNoiseAngle_deg;
+    case Dimension::AngleRate: return Quantity::kNoiseAngle_deg;
+    case Dimension::Time: return Quantity::kDuration_s;
+    case Dimension::Dimensionless: return Quantity::kNoiseFriction;
+  }
+  return Quantity::kNoiseForce_N;
 }
 
 }  // namespace
@@ -182,27 +220,34 @@ std::optional<double> Measurement::noise_sigma(std::string_view column) const {
 }
 
 Measurement parse_measurement_csv(const std::string& text_in, const std::string& file) {
-  std::string text = text_in;
+  std::string_view text(text_in);
   if (text.size() >= 3 && static_cast<unsigned char>(text[0]) == 0xEF &&
       static_cast<unsigned char>(text[1]) == 0xBB && static_cast<unsigned char>(text[2]) == 0xBF) {
-    text.erase(0, 3);  // UTF-8 byte-order mark
+    text.remove_prefix(3);  // UTF-8 byte-order mark
   }
   Measurement m;
-  std::istringstream in(text);
-  std::string line;
+  // At most one sample per line: reserving that keeps memory proportional to the data
+  // (no doubling overshoot) and the parse linear.
+  const auto lines = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1;
   int line_no = 0;
   bool have_header = false;
   std::vector<std::string> header;
   std::vector<ColumnPlan> plan;
+  std::vector<std::string_view> cells;
   int header_line = 0;
-  while (std::getline(in, line)) {
+  int first_sample_line = 0;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    const std::size_t eol = std::min(text.find('\n', pos), text.size());
+    const std::string_view t = trim_view(text.substr(pos, eol - pos));
+    pos = eol + 1;
     ++line_no;
-    const std::string t = trim(line);
     if (t.empty() || t[0] == '#') continue;
     if (!have_header) {
       have_header = true;
       header_line = line_no;
-      header = split_cells(t);
+      split_cells(t, cells);
+      header.assign(cells.begin(), cells.end());
       if (header[0] != "time_s") {
         throw MeasurementError(file, line_no, 1,
                                "the first column must be 'time_s', found '" + header[0] + "'");
@@ -245,11 +290,14 @@ Measurement parse_measurement_csv(const std::string& text_in, const std::string&
         }
         plan[c].channel_index = static_cast<int>(m.channels.size());
         plan[c].scale = (unit == "rad") ? kDegPerRad : 1.0;
+        plan[c].quantity = quantity_of(*info);
         m.channels.push_back({canon, std::string(info->name), std::string(info->canonical_unit), {}});
+        m.channels.back().values.reserve(lines);
       }
+      m.time_s.reserve(lines);
       continue;
     }
-    const std::vector<std::string> cells = split_cells(t);
+    split_cells(t, cells);
     if (cells.size() != header.size()) {
       throw MeasurementError(file, line_no, 0,
                              "row has " + std::to_string(cells.size()) + " cells, the header (line " +
@@ -257,10 +305,18 @@ Measurement parse_measurement_csv(const std::string& text_in, const std::string&
                                  std::to_string(header.size()));
     }
     if (cells[0].empty()) throw MeasurementError(file, line_no, 1, "empty time_s cell");
-    const double time = parse_cell(cells[0], file, line_no, 1, "time_s");
-    if (!m.time_s.empty() && !(time > m.time_s.back())) {
+    const double time = parse_cell(cells[0], file, line_no, 1, "time_s", config::Quantity::kTime_s, 1.0);
+    if (m.time_s.empty()) {
+      first_sample_line = line_no;
+      if (time < 0.0) {
+        throw MeasurementError(file, line_no, 1,
+                               "time_s starts at " + format_double(time) +
+                                   " s: the record must start at t = 0, where the sidecar's initial state holds "
+                                   "(shift the times)");
+      }
+    } else if (!(time > m.time_s.back())) {
       throw MeasurementError(file, line_no, 1,
-                             "time_s must be strictly increasing: " + cells[0] +
+                             "time_s must be strictly increasing: " + std::string(cells[0]) +
                                  " follows " + format_double(m.time_s.back()));
     }
     m.time_s.push_back(time);
@@ -268,13 +324,28 @@ Measurement parse_measurement_csv(const std::string& text_in, const std::string&
       if (plan[c].channel_index < 0) continue;
       Channel& ch = m.channels[static_cast<std::size_t>(plan[c].channel_index)];
       ch.values.push_back(cells[c].empty() ? kNaN
-                                           : plan[c].scale * parse_cell(cells[c], file, line_no,
-                                                                        static_cast<int>(c + 1),
-                                                                        header[c]));
+                                           : parse_cell(cells[c], file, line_no, static_cast<int>(c + 1), header[c],
+                                                        plan[c].quantity, plan[c].scale));
     }
   }
   if (!have_header) throw MeasurementError(file, 0, 0, "no header line (expected 'time_s,...')");
   if (m.time_s.empty()) throw MeasurementError(file, 0, 0, "no samples after the header");
+  if (m.time_s.size() >= 2) {
+    // The model starts at t = 0 from the sidecar's initial state: a record that starts
+    // later (absolute time stamps, a cut file) would be compared with a run that never saw
+    // its beginning. One sample interval of lead-in is allowed (a jittered logger).
+    std::vector<double> dt(m.time_s.size() - 1);
+    for (std::size_t i = 1; i < m.time_s.size(); ++i) dt[i - 1] = m.time_s[i] - m.time_s[i - 1];
+    std::nth_element(dt.begin(), dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2), dt.end());
+    const double median_dt = dt[dt.size() / 2];
+    if (m.time_s.front() > median_dt) {
+      throw MeasurementError(file, first_sample_line, 1,
+                             "time_s starts at " + format_double(m.time_s.front()) +
+                                 " s, more than one sample interval (" + format_double(median_dt) +
+                                 " s) after t = 0, where the sidecar's initial state holds: shift the times so "
+                                 "that the record starts at 0");
+    }
+  }
   return m;
 }
 
@@ -313,12 +384,12 @@ Sidecar read_sidecar(const std::string& yaml_path, const std::vector<std::string
   config::YamlMap init = y.map("initial");
   s.initial.heading_deg = init.number("heading_deg", Range::between(-360.0, 360.0));
   s.initial.castor_deg = init.number("castor_deg", Range::between(-180.0, 180.0));
-  s.initial.claw_x_m = init.number_or("claw_x_m", 0.0);
-  s.initial.claw_y_m = init.number_or("claw_y_m", 0.0);
+  s.initial.claw_x_m = init.number_or("claw_x_m", 0.0, config::Quantity::kPosition_m);
+  s.initial.claw_y_m = init.number_or("claw_y_m", 0.0, config::Quantity::kPosition_m);
   init.finish();
   const bool has_mu_column = std::find(columns.begin(), columns.end(), "deck_mu") != columns.end();
   if (y.has("deck_mu")) {
-    s.deck_mu = y.number("deck_mu", Range::positive());
+    s.deck_mu = y.number("deck_mu", config::Quantity::kFriction, Range::positive());
   } else if (!has_mu_column) {
     y.fail("deck_mu", "missing: give deck_mu here or a deck_mu column in the CSV");
   }
@@ -342,7 +413,7 @@ Sidecar read_sidecar(const std::string& yaml_path, const std::vector<std::string
     config::YamlMap noise = y.map("noise");
     for (const auto& info : kChannels) {
       const std::string col = canonical_column(info);
-      if (noise.has(col)) s.noise[col] = noise.number(col, Range::positive());
+      if (noise.has(col)) s.noise[col] = noise.number(col, noise_quantity(info), Range::positive());
     }
     noise.finish();  // anything else is an unknown (or non-canonical) column name
   }
@@ -358,11 +429,17 @@ Sidecar read_sidecar(const std::string& yaml_path, const std::vector<std::string
 }
 
 Measurement read_measurement(const std::string& csv_path, const ReadOptions& options) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(csv_path, ec)) throw MeasurementError(csv_path, 0, 0, "not a regular file");
   std::ifstream f(csv_path, std::ios::binary);
   if (!f) throw MeasurementError(csv_path, 0, 0, "cannot open file");
-  std::ostringstream buf;
-  buf << f.rdbuf();
-  Measurement m = parse_measurement_csv(buf.str(), csv_path);
+  // One copy of the file in memory, read in one go.
+  std::string text(static_cast<std::size_t>(std::filesystem::file_size(csv_path, ec)), '\0');
+  if (ec || !f.read(text.data(), static_cast<std::streamsize>(text.size()))) {
+    throw MeasurementError(csv_path, 0, 0, "cannot read file");
+  }
+  Measurement m = parse_measurement_csv(text, csv_path);
+  text = std::string();
   m.csv_path = csv_path;
   const std::string yaml = sidecar_path(csv_path);
   if (!std::filesystem::exists(yaml)) {

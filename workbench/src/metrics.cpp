@@ -56,7 +56,9 @@ ChannelMetrics channel_metrics(const std::vector<double>& measured, const std::v
   m.max_abs_error = max_e;
   const double range = y_max - y_min;
   m.nrmse = range > 0.0 ? m.rms / range : kNaN;
-  m.fit_percent = sst > 0.0 ? 100.0 * (1.0 - std::sqrt(sse) / std::sqrt(sst)) : kNaN;
+  // Constant measurement (range exactly 0): fit % is undefined. Testing sst > 0 instead
+  // would let the rounding error of the mean through (fit % of -1e15).
+  m.fit_percent = range > 0.0 && sst > 0.0 ? 100.0 * (1.0 - std::sqrt(sse) / std::sqrt(sst)) : kNaN;
   const double denom = std::sqrt(sum_yh2 / dn) + std::sqrt(sum_y2 / dn);
   m.theil_u = denom > 0.0 ? m.rms / denom : kNaN;
   if (mse > 0.0) {

@@ -53,26 +53,27 @@ std::vector<double> rate_of_change(const std::vector<double>& t, const std::vect
   const std::size_t n = t.size();
   std::vector<double> r(n, kNaN);
   if (y.size() != n) throw std::invalid_argument("rate_of_change: length mismatch");
+  if (n == 0) return r;
+  // Linear in n: nearest finite sample at or after / at or before each index, and the
+  // window bounds moved monotonically (a long stretch of unmeasured samples, or a high
+  // sample rate, must not make this quadratic).
+  constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  std::vector<std::size_t> next_finite(n + 1, kNone), prev_finite(n, kNone);
+  for (std::size_t i = n; i-- > 0;) next_finite[i] = std::isfinite(y[i]) ? i : next_finite[i + 1];
+  for (std::size_t i = 0; i < n; ++i) prev_finite[i] = std::isfinite(y[i]) ? i : (i > 0 ? prev_finite[i - 1] : kNone);
+  std::size_t left = 0;   // first j with t[i] - t[j] <= h
+  std::size_t right = 0;  // last j with t[j] - t[i] <= h
   for (std::size_t i = 0; i < n; ++i) {
+    while (left < i && t[i] - t[left] > half_window_s) ++left;
+    if (right < i) right = i;
+    while (right + 1 < n && t[right + 1] - t[i] <= half_window_s) ++right;
     // Furthest finite samples within [t_i - h, t_i + h] on each side (or i itself).
     std::size_t lo = i, hi = i;
-    for (std::size_t j = i; j-- > 0 && t[i] - t[j] <= half_window_s;) {
-      if (std::isfinite(y[j])) lo = j;
-    }
-    for (std::size_t j = i + 1; j < n && t[j] - t[i] <= half_window_s; ++j) {
-      if (std::isfinite(y[j])) hi = j;
-    }
+    if (left < i && next_finite[left] < i) lo = next_finite[left];
+    if (right > i && prev_finite[right] != kNone && prev_finite[right] > i) hi = prev_finite[right];
     // If one side is empty, fall back to the nearest finite neighbour on that side.
-    if (lo == i && i > 0) {
-      for (std::size_t j = i; j-- > 0;) {
-        if (std::isfinite(y[j])) { lo = j; break; }
-      }
-    }
-    if (hi == i) {
-      for (std::size_t j = i + 1; j < n; ++j) {
-        if (std::isfinite(y[j])) { hi = j; break; }
-      }
-    }
+    if (lo == i && i > 0 && prev_finite[i - 1] != kNone) lo = prev_finite[i - 1];
+    if (hi == i && next_finite[i + 1] != kNone) hi = next_finite[i + 1];
     if (lo == hi) continue;
     if (lo == i && !std::isfinite(y[i])) continue;
     if (hi == i && !std::isfinite(y[i])) continue;

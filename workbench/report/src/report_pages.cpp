@@ -11,6 +11,10 @@ using report::number_cell;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr int kDigits = 4;  // significant digits in tables
 
+// A metric that is undefined (NaN: fit % and NRMSE of a constant measured channel, Theil
+// shares of a perfect match) reads "n/a", never "NaN".
+TableCell metric_cell(double v, int digits) { return std::isnan(v) ? TableCell("n/a") : number_cell(v, digits); }
+
 TableCell opt_cell(const std::optional<double>& v) { return v ? number_cell(*v, kDigits) : TableCell("-"); }
 TableCell percent_cell(double fraction, report::CellStyle style = report::CellStyle::Plain) {
   return TableCell(report::format_number(100.0 * fraction, 3) + "%", style);
@@ -45,15 +49,16 @@ double mean_normalised_rms(const CompareResult& r, const CompareResult& base) {
 
 report::Table metrics_table(const CompareResult& r) {
   report::Table t;
-  t.caption = "Per-channel error (error = model - measured; NRMSE normalised by the measured range)";
+  t.caption = "Per-channel error (error = model - measured; NRMSE normalised by the measured range; n/a: undefined, "
+              "e.g. fit % and NRMSE of a constant measured channel)";
   t.header = {"channel", "unit", "n", "RMS", "NRMSE", "fit %", "max |e|", "bias", "Theil U", "U bias", "U var", "U cov", "RMS/noise"};
   for (const auto& c : r.channels) {
     const auto& m = c.metrics;
     const auto ratio_style = m.rms_over_noise && *m.rms_over_noise > 1.5 ? report::CellStyle::Bad : report::CellStyle::Plain;
-    t.rows.push_back({c.column, c.unit, std::to_string(m.samples), number_cell(m.rms, kDigits), number_cell(m.nrmse, 3),
-                      number_cell(m.fit_percent, 3), number_cell(m.max_abs_error, kDigits), number_cell(m.bias, kDigits),
-                      number_cell(m.theil_u, 3), number_cell(m.theil_bias_share, 2), number_cell(m.theil_variance_share, 2),
-                      number_cell(m.theil_covariance_share, 2),
+    t.rows.push_back({c.column, c.unit, std::to_string(m.samples), number_cell(m.rms, kDigits), metric_cell(m.nrmse, 3),
+                      metric_cell(m.fit_percent, 3), number_cell(m.max_abs_error, kDigits), number_cell(m.bias, kDigits),
+                      metric_cell(m.theil_u, 3), metric_cell(m.theil_bias_share, 2), metric_cell(m.theil_variance_share, 2),
+                      metric_cell(m.theil_covariance_share, 2),
                       m.rms_over_noise ? number_cell(*m.rms_over_noise, 3, ratio_style) : TableCell("-")});
   }
   return t;

@@ -37,6 +37,8 @@ struct ChannelComparison {
   std::vector<double> model;          // resampled (NaN = outside the model's range / gap)
   std::vector<double> error;          // model - measured (NaN where either is missing)
   ChannelMetrics metrics;
+  std::size_t model_missing = 0;      // measured samples where the model has no finite value
+  double first_missing_s = 0.0;       // time of the first of them
 };
 
 struct CompareOptions {
@@ -57,6 +59,17 @@ struct CompareResult {
 };
 
 CompareResult compare(const Measurement& measured, const ModelRun& model, const CompareOptions& options = {});
+
+// Fewest samples (model and measurement both present) a channel's metrics are reported
+// from: RMS, NRMSE, fit % and Theil's shares of one or two samples say nothing.
+constexpr std::size_t kMinCompareSamples = 10;
+
+// Why the metrics of `r` must not be reported as a verdict, one sentence each (empty: they
+// may): no channel compared, a channel with fewer than kMinCompareSamples samples, a
+// non-finite RMS, maximum or bias, or a model without a finite value at measured samples
+// (it stopped early or produced NaN). The relative metrics (NRMSE, fit %, Theil shares)
+// may be undefined (NaN) for a constant measured channel; that is not a problem.
+std::vector<std::string> comparison_problems(const CompareResult& r);
 
 // The weighted residual layout for diagnose: which (channel, sample) entries enter and with
 // which sigma. Fixed from the baseline comparison so that every candidate's residual

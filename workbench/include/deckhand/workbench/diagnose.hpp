@@ -68,7 +68,13 @@ struct DiagnoseProblem {
   std::vector<Candidate> candidates;
 };
 
+// Fewest weighted residuals a verdict is computed from: the likelihood-ratio test and the
+// BIC are large-sample results, and 30 is the usual lower limit for such approximations.
+// With fewer, a "nothing is missing" says nothing (two samples are always "within noise").
+constexpr std::size_t kMinDiagnoseResiduals = 30;
+
 struct DiagnoseOptions {
+  std::size_t min_residuals = kMinDiagnoseResiduals;  // diagnose() refuses fewer
   int max_iterations = 6;              // Ceres iterations per candidate (each costs k+1 runs)
   double step_fraction = 1e-3;         // finite-difference step, fraction of the bound range
   double significance = 0.05;          // family-wise alpha of the Holm-corrected LR tests
@@ -120,8 +126,9 @@ struct DiagnoseResult {
   std::vector<ConfoundedPair> confounded;
 };
 
-// Throws std::invalid_argument for an empty or non-finite r0, phases of the wrong length,
-// or a candidate without parameters / with bad bounds.
+// Throws std::invalid_argument for an empty or non-finite r0, fewer than
+// options.min_residuals entries in r0, phases of the wrong length, or a candidate without
+// parameters / with bad bounds.
 DiagnoseResult diagnose(const DiagnoseProblem& problem, const DiagnoseOptions& options = {});
 
 }  // namespace deckhand::workbench

@@ -7,7 +7,12 @@
 // cell means "not measured at that time" and is stored as NaN. Columns whose channel the
 // project does not know are ignored with a warning; everything else that is wrong
 // (missing time_s, non-monotonic time, unknown unit suffix, a unit that does not fit the
-// channel, non-numeric cells, NaN or inf) is a MeasurementError naming file, line, column.
+// channel, non-numeric cells, NaN or inf, a value outside the plausible range of its
+// channel's quantity, config/plausible.hpp) is a MeasurementError naming file, line, column.
+// Time: the model starts at t = 0 from the sidecar's initial state, so time_s must not be
+// negative and the first sample may come at most one (median) sample interval after 0.
+// Reading is linear in the file length, with one copy of the file and the parsed
+// columns in memory.
 //
 // Storage: each channel is kept in its canonical unit (the one in the format's table:
 // angles in deg, angle rates in degps); `rad` columns are converted on reading. Signs and
@@ -84,7 +89,7 @@ struct Sidecar {
   std::optional<double> deck_mu;           // required unless a deck_mu column is given
   bool castor_locked = false;
   std::vector<std::string> inputs;         // canonical column names that drive the model
-  std::map<std::string, double> noise;     // canonical column -> sensor noise sigma (canonical unit)
+  std::map<std::string, double> noise;     // canonical column -> sensor noise sigma (canonical unit, > 0)
   std::string notes;
   // The effects in the model that produced the file (sidecar `model: {effects: [...]}`,
   // as `deckhand run` writes it with its integrator and tire provenance, which is accepted

@@ -5,7 +5,7 @@
 //   RMS    = sqrt(mean(e^2))
 //   NRMSE  = RMS / (max(y) - min(y)), normalised by the MEASURED RANGE over the used samples
 //   fit %  = 100 (1 - ||e|| / ||y - mean(y)||)  (100 = perfect, 0 = no better than the mean,
-//            negative = worse); NaN if the measurement is constant
+//            negative = worse); NaN if the measurement is constant (max(y) = min(y))
 //   max    = max |e|;  bias = mean(e)
 //   Theil's inequality coefficient U = RMS / (sqrt(mean(yhat^2)) + sqrt(mean(y^2))), and the
 //   decomposition of the mean square error MSE = (mean(yhat) - mean(y))^2 + (s_yhat - s_y)^2
