@@ -4,6 +4,7 @@ deckhand_add_library(sim_effects
   SOURCES
     src/effect_set.cpp
     src/effect_registry.cpp
+    src/switch_spec.cpp
     src/load_sensitivity.cpp
     src/nonlinear_relaxation.cpp
     src/low_speed_damping.cpp

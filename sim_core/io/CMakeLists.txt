@@ -7,5 +7,6 @@ deckhand_add_library(sim_io
     src/scenario_file.cpp
     src/result_writer.cpp
   PUBLIC_DEPS deckhand::sim_model deckhand::sim_integration deckhand::config yaml-cpp
+  PRIVATE_DEPS deckhand::sim_effects
 )
 target_compile_definitions(deckhand_sim_io PRIVATE DECKHAND_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

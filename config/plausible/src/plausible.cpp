@@ -27,6 +27,7 @@ constexpr std::array<QuantityInfo, static_cast<std::size_t>(Quantity::kCount_)> 
     {"time", "s", -1e5, 1e5, false, "a record of up to 28 hours"},
     {"rate", "Hz", 0.0, 1e5, true, "the real-time frame is 1 kHz; 100 kHz is beyond any logger here"},
     {"speed", "m/s", -1e3, 1e3, false, "the RSD traverses at about 1 m/s"},
+    {"acceleration", "m/s^2", -1e3, 1e3, false, "100 g"},
     {"angle", "deg", -36000.0, 36000.0, false, "one hundred turns"},
     {"deck angle", "deg", -90.0, 90.0, false, "a deck rolls or pitches a few degrees; 90 deg is a capsized ship"},
     {"slip angle", "deg", -90.0, 90.0, false, "steady-state tire models are defined up to 90 deg"},

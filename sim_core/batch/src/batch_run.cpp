@@ -2,6 +2,10 @@
 
 #include <chrono>
 #include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "deckhand/config/plausible.hpp"
 
 #include "deckhand/sim_core/effects/effect_registry.hpp"
 #include "deckhand/sim_core/io/vehicle_file.hpp"
@@ -13,6 +17,25 @@ namespace {
 
 // A flip counts once cos(castor) has gone from above +h to below -h (or back).
 constexpr double kCastorFlipHysteresis = 0.2;
+
+// Largest output table a run may ask for: 32 doubles a row, about 1.3 GB.
+constexpr double kMaxOutputRows = 5e6;
+
+// Duration and output rate (scenario or options) plausible, and their table affordable.
+void check_run_size(double duration_s, double rate_hz) {
+  if (const auto bad = config::check(config::Quantity::kDuration_s, duration_s)) {
+    throw std::invalid_argument("run duration_s: " + config::describe(*bad));
+  }
+  if (const auto bad = config::check(config::Quantity::kRate_Hz, rate_hz)) {
+    throw std::invalid_argument("run output_rate_hz: " + config::describe(*bad));
+  }
+  if (duration_s * rate_hz > kMaxOutputRows) {
+    std::ostringstream os;
+    os << "run duration_s x output_rate_hz = " << duration_s << " s x " << rate_hz << " Hz = " << duration_s * rate_hz
+       << " output rows, more than " << kMaxOutputRows << " (about 1.3 GB): lower the output rate or split the run";
+    throw std::invalid_argument(os.str());
+  }
+}
 
 }  // namespace
 
@@ -117,6 +140,7 @@ RunResult run_with_tires(const Scenario& sc, const PreparedRun& p, const TireSet
   const HelicopterModel model(p.vehicle, p.config, tires, sc.inputs, sc.castor_locked, p.effects.get());
   const double duration = opt.duration_s.value_or(sc.duration_s);
   const double rate = opt.output_rate_hz.value_or(sc.output_rate_hz);
+  check_run_size(duration, rate);
   RunResult r;
   r.table = OutputTable(output_channel_names(sc.inputs.drive));
   r.table.reserve(static_cast<std::size_t>(duration * rate) + 2);

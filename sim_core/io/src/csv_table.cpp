@@ -1,6 +1,7 @@
 #include "deckhand/sim_core/io/csv_table.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -16,6 +17,10 @@ const std::vector<double>& CsvColumns::column(const std::string& name, const std
 }
 
 CsvColumns read_csv_columns(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec)) {
+    throw SimFileError(path, 0, "", "not a regular file");
+  }
   std::ifstream in(path);
   if (!in) throw SimFileError(path, 0, "", "cannot open file");
   CsvColumns t;

@@ -5,8 +5,10 @@
 #include <sstream>
 
 #include "deckhand/sim_core/io/csv_table.hpp"
+#include "deckhand/sim_core/io/sim_file_error.hpp"
 #include "deckhand/sim_core/io/vehicle_file.hpp"
 #include "deckhand/config/yaml_reader.hpp"
+#include "deckhand/sim_core/effects/switch_spec.hpp"
 
 namespace deckhand::sim_core {
 namespace {
@@ -14,6 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 using config::Range;
 using config::YamlMap;
+using Q = config::Quantity;
 using Interp = TimeSeries::Interpolation;
 
 std::string resolve(const std::string& p, const std::string& base) {
@@ -35,13 +38,25 @@ TimeSeries series(YamlMap& m, const std::string& key, std::vector<double> t, std
   }
 }
 
-std::vector<Sinusoid> sinusoids(YamlMap& parent, const std::string& key, const std::string& amp_key) {
+// A CSV input column, every value within the plausible range of `q`.
+std::vector<double> checked(const CsvColumns& c, const std::string& name, const std::string& file, Q q) {
+  const std::vector<double>& v = c.column(name, file);
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (const auto bad = config::check(q, v[i])) {
+      throw SimFileError(file, 0, name, "data row " + std::to_string(i + 1) + ": " + config::describe(*bad));
+    }
+  }
+  return v;
+}
+
+std::vector<Sinusoid> sinusoids(YamlMap& parent, const std::string& key, const std::string& amp_key,
+                                config::Quantity amp_quantity) {
   std::vector<Sinusoid> out;
   for (YamlMap& s : parent.maps(key)) {
     Sinusoid w;
-    w.amplitude = s.number(amp_key);
-    w.period_s = s.number("period_s", Range::positive());
-    w.phase_rad = s.number_or("phase_deg", 0.0) * kRadPerDeg;
+    w.amplitude = s.number(amp_key, amp_quantity);
+    w.period_s = s.number("period_s", Q::kDuration_s, Range::positive());
+    w.phase_rad = s.number_or("phase_deg", 0.0, Q::kAngle_deg) * kRadPerDeg;
     s.finish();
     out.push_back(w);
   }
@@ -52,25 +67,27 @@ void read_claw_drive(YamlMap& d, Scenario& sc, const std::string& base) {
   if (d.has("csv")) {
     const std::string file = resolve(d.string("csv"), base);
     const CsvColumns c = read_csv_columns(file);
-    sc.inputs.claw_x_m = series(d, "csv", c.column("time_s", file), c.column("claw_x_m", file), Interp::kLinear);
-    sc.inputs.claw_y_m = series(d, "csv", c.column("time_s", file), c.column("claw_y_m", file), Interp::kLinear);
+    sc.inputs.claw_x_m = series(d, "csv", checked(c, "time_s", file, Q::kTime_s), checked(c, "claw_x_m", file, Q::kPosition_m),
+                                Interp::kLinear);
+    sc.inputs.claw_y_m = series(d, "csv", checked(c, "time_s", file, Q::kTime_s), checked(c, "claw_y_m", file, Q::kPosition_m),
+                                Interp::kLinear);
     return;
   }
-  sc.claw_ramp_s = d.number_or("ramp_s", kDefaultClawRamp_s, Range::non_negative());
-  double t = d.number_or("start_s", 0.0);
+  sc.claw_ramp_s = d.number_or("ramp_s", kDefaultClawRamp_s, Q::kTime_s, Range::non_negative());
+  double t = d.number_or("start_s", 0.0, Q::kTime_s);
   Vec2 p = sc.initial.p_DK_D;
   std::vector<double> ts{t}, xs{p.x}, ys{p.y};
   for (YamlMap& leg : d.maps("legs")) {
-    const Vec2 dp{leg.number_or("dx_m", 0.0), leg.number_or("dy_m", 0.0)};
+    const Vec2 dp{leg.number_or("dx_m", 0.0, Q::kPosition_m), leg.number_or("dy_m", 0.0, Q::kPosition_m)};
     const double dist = std::hypot(dp.x, dp.y);
     double dur = 0.0;
     if (leg.has("speed_mps") == leg.has("duration_s")) leg.fail("speed_mps", "give exactly one of speed_mps, duration_s");
     if (leg.has("speed_mps")) {
-      dur = dist / leg.number("speed_mps", Range::positive());
+      dur = dist / leg.number("speed_mps", Q::kSpeed_mps, Range::positive());
     } else {
-      dur = leg.number("duration_s", Range::positive());
+      dur = leg.number("duration_s", Q::kDuration_s, Range::positive());
     }
-    const double hold = leg.number_or("hold_s", 0.0, Range::non_negative());
+    const double hold = leg.number_or("hold_s", 0.0, Q::kTime_s, Range::non_negative());
     if (dist > 0.0 && dur < 2.0 * sc.claw_ramp_s) {
       leg.fail(leg.has("speed_mps") ? "speed_mps" : "duration_s",
                "the leg takes " + std::to_string(dur) + " s, less than its two velocity ramps (drive.ramp_s = " +
@@ -100,14 +117,14 @@ void read_command_drive(YamlMap& d, Scenario& sc, const std::string& base) {
   if (d.has("csv")) {
     const std::string file = resolve(d.string("csv"), base);
     const CsvColumns c = read_csv_columns(file);
-    ts = c.column("time_s", file);
-    vx = c.column("rsd_cmd_vx_mps", file);
-    vy = c.column("rsd_cmd_vy_mps", file);
+    ts = checked(c, "time_s", file, Q::kTime_s);
+    vx = checked(c, "rsd_cmd_vx_mps", file, Q::kSpeed_mps);
+    vy = checked(c, "rsd_cmd_vy_mps", file, Q::kSpeed_mps);
   } else {
     for (YamlMap& c : d.maps("commands")) {
-      ts.push_back(c.number("t_s"));
-      vx.push_back(c.number_or("vx_mps", 0.0));
-      vy.push_back(c.number_or("vy_mps", 0.0));
+      ts.push_back(c.number("t_s", Q::kTime_s));
+      vx.push_back(c.number_or("vx_mps", 0.0, Q::kSpeed_mps));
+      vy.push_back(c.number_or("vy_mps", 0.0, Q::kSpeed_mps));
       c.finish();
     }
   }
@@ -134,13 +151,13 @@ Scenario load_scenario_file(const std::string& path) {
   sc.vehicle_file = resolve_vehicle_path(sc.vehicle, base);
   if (!fs::exists(sc.vehicle_file)) top.fail("vehicle", "vehicle file '" + sc.vehicle_file + "' not found");
   const VehicleParams vehicle = load_vehicle_file(sc.vehicle_file);
-  sc.duration_s = top.number("duration_s", Range::positive());
-  sc.output_rate_hz = top.has("output_rate_hz") ? top.number("output_rate_hz", Range::positive()) : 50.0;
+  sc.duration_s = top.number("duration_s", Q::kDuration_s, Range::positive());
+  sc.output_rate_hz = top.has("output_rate_hz") ? top.number("output_rate_hz", Q::kRate_Hz, Range::positive()) : 50.0;
   {
     YamlMap ini = top.map("initial");
-    sc.initial.heading_rad = ini.number("heading_deg") * kRadPerDeg;
-    sc.initial.castor_rad = ini.number_or("castor_deg", 0.0) * kRadPerDeg;
-    sc.initial.p_DK_D = {ini.number_or("claw_x_m", 0.0), ini.number_or("claw_y_m", 0.0)};
+    sc.initial.heading_rad = ini.number("heading_deg", Q::kAngle_deg) * kRadPerDeg;
+    sc.initial.castor_rad = ini.number_or("castor_deg", 0.0, Q::kAngle_deg) * kRadPerDeg;
+    sc.initial.p_DK_D = {ini.number_or("claw_x_m", 0.0, Q::kPosition_m), ini.number_or("claw_y_m", 0.0, Q::kPosition_m)};
     ini.finish();
   }
   sc.castor_locked = top.boolean_or("castor_locked", false);
@@ -156,7 +173,7 @@ Scenario load_scenario_file(const std::string& path) {
       } else if (s == "wet") {
         sc.inputs.mu.constant = vehicle.deck.friction_mu_wet;
       } else {
-        sc.inputs.mu.constant = top.number_at(n, "deck_mu");
+        sc.inputs.mu.constant = top.number_at(n, "deck_mu", Q::kFriction);
       }
       if (!(sc.inputs.mu.constant > 0.0)) top.fail_at(n, "deck_mu", "must be positive");
       sc.deck_mu_text = s;
@@ -167,16 +184,16 @@ Scenario load_scenario_file(const std::string& path) {
       if (m.has("csv")) {
         const std::string file = resolve(m.string("csv"), base);
         const CsvColumns c = read_csv_columns(file);
-        t = c.column("time_s", file);
-        mu = c.column(m.string_or("column", "deck_mu"), file);
+        t = checked(c, "time_s", file, Q::kTime_s);
+        mu = checked(c, m.string_or("column", "deck_mu"), file, Q::kFriction);
         sc.deck_mu_text = "csv " + file;
       } else {
         const YAML::Node tab = m.node("table");
         if (!tab.IsSequence()) m.fail("table", "expected [[t_s, mu], ...]");
         for (std::size_t i = 0; i < tab.size(); ++i) {
           if (!tab[i].IsSequence() || tab[i].size() != 2) m.fail_at(tab[i], "table", "expected [t_s, mu]");
-          t.push_back(m.number_at(tab[i][0], "table"));
-          mu.push_back(m.number_at(tab[i][1], "table"));
+          t.push_back(m.number_at(tab[i][0], "table", Q::kTime_s));
+          mu.push_back(m.number_at(tab[i][1], "table", Q::kFriction));
         }
         sc.deck_mu_text = "table";
       }
@@ -206,23 +223,23 @@ Scenario load_scenario_file(const std::string& path) {
 
   if (top.has("deck_motion")) {
     YamlMap m = top.map("deck_motion");
-    if (m.has("roll")) sc.inputs.deck_roll_deg.sinusoids = sinusoids(m, "roll", "amplitude_deg");
-    if (m.has("pitch")) sc.inputs.deck_pitch_deg.sinusoids = sinusoids(m, "pitch", "amplitude_deg");
-    if (m.has("heave_accel")) sc.inputs.deck_accel_z_mps2.sinusoids = sinusoids(m, "heave_accel", "amplitude_mps2");
+    if (m.has("roll")) sc.inputs.deck_roll_deg.sinusoids = sinusoids(m, "roll", "amplitude_deg", Q::kDeckAngle_deg);
+    if (m.has("pitch")) sc.inputs.deck_pitch_deg.sinusoids = sinusoids(m, "pitch", "amplitude_deg", Q::kDeckAngle_deg);
+    if (m.has("heave_accel")) sc.inputs.deck_accel_z_mps2.sinusoids = sinusoids(m, "heave_accel", "amplitude_mps2", Q::kAcceleration_mps2);
     if (m.has("csv")) {
       const std::string file = resolve(m.string("csv"), base);
       const CsvColumns c = read_csv_columns(file);
-      sc.inputs.deck_roll_deg.series =
-          series(m, "csv", c.column("time_s", file), c.column("deck_roll_deg", file), Interp::kLinear);
-      sc.inputs.deck_pitch_deg.series =
-          series(m, "csv", c.column("time_s", file), c.column("deck_pitch_deg", file), Interp::kLinear);
+      sc.inputs.deck_roll_deg.series = series(m, "csv", checked(c, "time_s", file, Q::kTime_s),
+                                              checked(c, "deck_roll_deg", file, Q::kDeckAngle_deg), Interp::kLinear);
+      sc.inputs.deck_pitch_deg.series = series(m, "csv", checked(c, "time_s", file, Q::kTime_s),
+                                               checked(c, "deck_pitch_deg", file, Q::kDeckAngle_deg), Interp::kLinear);
     }
     m.finish();
   }
   if (top.has("brakes")) {
     YamlMap b = top.map("brakes");
-    sc.inputs.brake_left_Nm.constant = b.number_or("left_Nm", 0.0);
-    sc.inputs.brake_right_Nm.constant = b.number_or("right_Nm", 0.0);
+    sc.inputs.brake_left_Nm.constant = b.number_or("left_Nm", 0.0, Q::kTorque_Nm);
+    sc.inputs.brake_right_Nm.constant = b.number_or("right_Nm", 0.0, Q::kTorque_Nm);
     b.finish();
   }
   if (top.has("tires")) {
@@ -233,6 +250,7 @@ Scenario load_scenario_file(const std::string& path) {
     t.finish();
   }
   sc.effects = top.string_or("effects", "");
+  if (const auto bad = switch_spec_problem(sc.effects)) top.fail("effects", *bad);
   if (top.has("effect_parameters")) {
     YamlMap e = top.map("effect_parameters");
     for (const std::string& effect : e.keys()) {

@@ -9,6 +9,7 @@ namespace deckhand::sim_core {
 namespace fs = std::filesystem;
 using config::Range;
 using config::YamlMap;
+using Q = config::Quantity;
 
 std::string data_dir() { return DECKHAND_DATA_DIR; }
 
@@ -27,43 +28,43 @@ VehicleParams load_vehicle_file(const std::string& path) {
   v.name = top.string("name");
   {
     YamlMap m = top.map("vehicle");
-    v.mass_kg = m.number("mass_kg", Range::positive());
-    v.yaw_inertia_kgm2 = m.number("yaw_inertia_kgm2", Range::positive());
-    v.cg_height_m = m.number("cg_height_m", Range::positive());
-    v.main_wheel_x_m = m.number("main_wheel_x_m");
-    const auto ys = m.numbers("main_wheel_y_m");
+    v.mass_kg = m.number("mass_kg", Q::kMass_kg, Range::positive());
+    v.yaw_inertia_kgm2 = m.number("yaw_inertia_kgm2", Q::kInertia_kgm2, Range::positive());
+    v.cg_height_m = m.number("cg_height_m", Q::kPosition_m, Range::positive());
+    v.main_wheel_x_m = m.number("main_wheel_x_m", Q::kPosition_m);
+    const auto ys = m.numbers("main_wheel_y_m", Q::kPosition_m);
     if (ys.size() != 2 || !(ys[0] < 0.0 && ys[1] > 0.0)) {
       m.fail("main_wheel_y_m", "expected [left < 0, right > 0]");
     }
     v.main_wheel_left_y_m = ys[0];
     v.main_wheel_right_y_m = ys[1];
-    v.tail_pivot_x_m = m.number("tail_pivot_x_m");
+    v.tail_pivot_x_m = m.number("tail_pivot_x_m", Q::kPosition_m);
     if (!(v.tail_pivot_x_m < v.main_wheel_x_m)) m.fail("tail_pivot_x_m", "must be behind the main wheels");
-    v.probe_x_m = m.number("probe_x_m");
+    v.probe_x_m = m.number("probe_x_m", Q::kPosition_m);
     YamlMap c = m.map("castor");
-    v.castor.trail_m = c.number("trail_m", Range::positive());
-    v.castor.inertia_kgm2 = c.number("inertia_kgm2", Range::positive());
-    v.castor.damping_Nms_per_rad = c.number("damping_Nms_per_rad", Range::non_negative());
+    v.castor.trail_m = c.number("trail_m", Q::kSize_m, Range::positive());
+    v.castor.inertia_kgm2 = c.number("inertia_kgm2", Q::kInertia_kgm2, Range::positive());
+    v.castor.damping_Nms_per_rad = c.number("damping_Nms_per_rad", Q::kRotationalDamping_Nms_per_rad, Range::non_negative());
     v.castor.lockable = c.boolean("lockable");
     c.finish();
     YamlMap k = m.map("claw_probe");
-    v.claw_probe.stiffness_N_per_m = k.number("stiffness_N_per_m", Range::positive());
-    v.claw_probe.damping_Ns_per_m = k.number("damping_Ns_per_m", Range::non_negative());
+    v.claw_probe.stiffness_N_per_m = k.number("stiffness_N_per_m", Q::kStiffness_N_per_m, Range::positive());
+    v.claw_probe.damping_Ns_per_m = k.number("damping_Ns_per_m", Q::kDamping_Ns_per_m, Range::non_negative());
     k.finish();
     m.finish();
   }
   {
     YamlMap r = top.map("rsd");
-    v.rsd.carriage_mass_kg = r.number("carriage_mass_kg", Range::positive());
-    v.rsd.velocity_loop_gain_N_per_mps = r.number("velocity_loop_gain_N_per_mps", Range::positive());
-    v.rsd.drive_force_limit_N = r.number("drive_force_limit_N", Range::positive());
-    v.rsd.speed_limit_mps = r.number("speed_limit_mps", Range::positive());
+    v.rsd.carriage_mass_kg = r.number("carriage_mass_kg", Q::kMass_kg, Range::positive());
+    v.rsd.velocity_loop_gain_N_per_mps = r.number("velocity_loop_gain_N_per_mps", Q::kDamping_Ns_per_m, Range::positive());
+    v.rsd.drive_force_limit_N = r.number("drive_force_limit_N", Q::kForce_N, Range::positive());
+    v.rsd.speed_limit_mps = r.number("speed_limit_mps", Q::kSpeed_mps, Range::positive());
     r.finish();
   }
   {
     YamlMap d = top.map("deck");
-    v.deck.friction_mu = d.number("friction_mu", Range::positive());
-    v.deck.friction_mu_wet = d.number("friction_mu_wet", Range::positive());
+    v.deck.friction_mu = d.number("friction_mu", Q::kFriction, Range::positive());
+    v.deck.friction_mu_wet = d.number("friction_mu_wet", Q::kFriction, Range::positive());
     d.finish();
   }
   {

@@ -4,64 +4,67 @@
 
 #include <fstream>
 #include <map>
-#include <vector>
 #include <stdexcept>
+#include <vector>
+
+#include "deckhand/config/yaml_reader.hpp"
+#include "deckhand/sim_core/effects/switch_spec.hpp"
 
 namespace deckhand::workbench {
 
 namespace {
 
-[[noreturn]] void fail(const std::string& path, const std::string& key, const std::string& what) {
-  throw std::runtime_error(path + ": key '" + key + "': " + what);
-}
+using config::Quantity;
+using config::Range;
+using config::YamlMap;
 
-double number(const YAML::Node& n, const std::string& path, const std::string& key) {
-  try {
-    return n.as<double>();
-  } catch (const YAML::Exception&) {
-    fail(path, key, "expected a number (line " + std::to_string(n.Mark().line + 1) + ")");
+ModelFile read(YamlMap& top) {
+  ModelFile mf;
+  mf.setup.effects = top.string_or("effects", "");
+  if (const auto bad = sim_core::switch_spec_problem(mf.setup.effects)) top.fail("effects", *bad);
+  if (top.has("effect_parameters")) {
+    YamlMap ep = top.map("effect_parameters");
+    for (const std::string& effect : ep.keys()) {
+      YamlMap pm = ep.map(effect);
+      // Effect parameters have their own bounds (checked by the effect set); here only
+      // that they are finite numbers.
+      for (const std::string& name : pm.keys()) mf.setup.effect_parameters.emplace_back(effect, name, pm.number(name));
+      pm.finish();
+    }
+    ep.finish();
   }
+  if (top.has("effect_channels")) {
+    YamlMap ec = top.map("effect_channels");
+    for (const std::string& effect : ec.keys()) mf.setup.effect_channels.emplace_back(effect, ec.string(effect));
+    ec.finish();
+  }
+  if (top.has("deck_mu")) mf.setup.deck_mu = top.number("deck_mu", Quantity::kFriction, Range::positive());
+  if (top.has("tires")) {
+    YamlMap t = top.map("tires");
+    if (t.has("model")) mf.runner.tire_model = t.string("model");
+    mf.runner.transient = t.boolean_or("transient", mf.runner.transient);
+    t.finish();
+  }
+  if (top.has("integrator")) {
+    YamlMap i = top.map("integrator");
+    mf.runner.integrator.rtol = i.number_or("rtol", mf.runner.integrator.rtol, Quantity::kTolerance);
+    mf.runner.integrator.atol = i.number_or("atol", mf.runner.integrator.atol, Quantity::kTolerance);
+    i.finish();
+  }
+  top.finish();
+  return mf;
 }
 
 }  // namespace
 
 ModelFile read_model_file(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(path + ": " + e.what());
-  }
-  ModelFile mf;
-  if (!root.IsMap()) throw std::runtime_error(path + ": expected a mapping at the top level");
-  for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
-    const YAML::Node& v = kv.second;
-    if (key == "effects") {
-      mf.setup.effects = v.as<std::string>();
-    } else if (key == "effect_parameters") {
-      for (const auto& e : v) {
-        for (const auto& p : e.second) {
-          const std::string k = key + "." + e.first.as<std::string>() + "." + p.first.as<std::string>();
-          mf.setup.effect_parameters.emplace_back(e.first.as<std::string>(), p.first.as<std::string>(),
-                                                  number(p.second, path, k));
-        }
-      }
-    } else if (key == "effect_channels") {
-      for (const auto& e : v) mf.setup.effect_channels.emplace_back(e.first.as<std::string>(), e.second.as<std::string>());
-    } else if (key == "deck_mu") {
-      mf.setup.deck_mu = number(v, path, key);
-    } else if (key == "tires") {
-      if (v["model"]) mf.runner.tire_model = v["model"].as<std::string>();
-      if (v["transient"]) mf.runner.transient = v["transient"].as<bool>();
-    } else if (key == "integrator") {
-      if (v["rtol"]) mf.runner.integrator.rtol = number(v["rtol"], path, "integrator.rtol");
-      if (v["atol"]) mf.runner.integrator.atol = number(v["atol"], path, "integrator.atol");
-    } else {
-      fail(path, key, "unknown key (known: effects, effect_parameters, effect_channels, deck_mu, tires, integrator)");
-    }
-  }
-  return mf;
+  YamlMap top = YamlMap::load_file(path);
+  return read(top);
+}
+
+ModelFile parse_model_file(const std::string& text, const std::string& file_name) {
+  YamlMap top = YamlMap::parse(text, file_name);
+  return read(top);
 }
 
 void write_model_file(const std::string& path, const ModelFile& model) {

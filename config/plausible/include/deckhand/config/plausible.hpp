@@ -41,6 +41,7 @@ enum class Quantity : std::uint8_t {
   kTime_s,              // a time stamp
   kRate_Hz,             // sample and output rates
   kSpeed_mps,           // speeds of either sign
+  kAcceleration_mps2,   // deck heave and surge accelerations
   kAngle_deg,           // headings and castor angles (unwrapped: many turns allowed)
   kDeckAngle_deg,       // deck roll and pitch
   kSlipAngle_deg,       // tire slip angle and camber

@@ -8,7 +8,8 @@
 //   integrator: {rtol: 1.0e-6, atol: 1.0e-8}        # optional
 //
 // `compare --add ... --save-model f.yaml` writes the fitted model in this format.
-// Errors name the file and key (std::runtime_error).
+// Read strictly (config::YamlMap): unknown or repeated keys, wrong types, deck_mu and
+// tolerances outside their plausible ranges are config::ConfigError naming file, line, key.
 #pragma once
 
 #include <string>
@@ -24,6 +25,8 @@ struct ModelFile {
 };
 
 ModelFile read_model_file(const std::string& path);
+// Same from text in memory (`file_name` names it in errors).
+ModelFile parse_model_file(const std::string& text, const std::string& file_name);
 void write_model_file(const std::string& path, const ModelFile& model);
 
 }  // namespace deckhand::workbench
