@@ -1,5 +1,7 @@
 #include "deckhand/config/plausible.hpp"
 
+#include "deckhand/config/decimal.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -78,6 +80,21 @@ TEST(Plausible, MessageNamesTheQuantityTheValueAndTheRange) {
   EXPECT_NE(msg.find("force"), std::string::npos) << msg;
   EXPECT_NE(msg.find("[-1e+07, 1e+07] N"), std::string::npos) << msg;
   EXPECT_EQ(range_text(Quantity::kDuration_s), "(0, 100000] s");
+}
+
+TEST(Decimal, AcceptsPlainDecimalsOnly) {
+  double v = 0.0;
+  for (const char* ok : {"0", "-1", "+2.5", ".5", "5.", "1e3", "-6.148E-4", "1E+2"}) {
+    EXPECT_EQ(parse_decimal(ok, v), DecimalStatus::kOk) << ok;
+  }
+  EXPECT_EQ(parse_decimal("+2.5", v), DecimalStatus::kOk);
+  EXPECT_DOUBLE_EQ(v, 2.5);
+  for (const char* bad : {"", "+", "-", ".", "e5", "1e", "1e+", "nan", "NaN", "inf", "-inf", "infinity", "0x1p3",
+                          "1.5abc", "1,5", " 1", "1 ", "--1", "1.2.3"}) {
+    EXPECT_EQ(parse_decimal(bad, v), DecimalStatus::kNotANumber) << bad;
+  }
+  EXPECT_EQ(parse_decimal("1e999", v), DecimalStatus::kOutOfRange);
+  EXPECT_EQ(parse_decimal("-1e999", v), DecimalStatus::kOutOfRange);
 }
 
 }  // namespace

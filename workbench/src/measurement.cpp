@@ -10,6 +10,7 @@
 #include <limits>
 #include <sstream>
 
+#include "deckhand/config/decimal.hpp"
 #include "deckhand/config/plausible.hpp"
 #include "deckhand/config/yaml_reader.hpp"
 
@@ -111,23 +112,21 @@ config::Quantity quantity_of(const ChannelInfo& info) {
 double parse_cell(std::string_view cell, const std::string& file, int line, int column, const std::string& header,
                   config::Quantity q, double scale) {
   const std::string where = " in column '" + std::string(header) + "'";
-  for (const char c : cell) {
-    if (c == 'n' || c == 'N' || c == 'i' || c == 'I') {
-      throw MeasurementError(file, line, column,
-                             "'" + std::string(cell) + "' is not a finite number" + where +
-                                 " (leave the cell empty for 'not measured')");
-    }
-  }
   double v = 0.0;
-  const char* first = cell.data();
-  const char* last = cell.data() + cell.size();
-  if (!cell.empty() && *first == '+') ++first;  // from_chars rejects a leading '+'
-  const auto res = std::from_chars(first, last, v);
-  if (res.ec == std::errc::result_out_of_range) {
-    throw MeasurementError(file, line, column, "'" + std::string(cell) + "' is beyond the range of a double" + where);
-  }
-  if (res.ec != std::errc() || res.ptr != last || first == last) {
-    throw MeasurementError(file, line, column, "'" + std::string(cell) + "' is not a number" + where);
+  switch (config::parse_decimal(cell, v)) {
+    case config::DecimalStatus::kOk: break;
+    case config::DecimalStatus::kOutOfRange:
+      throw MeasurementError(file, line, column, "'" + std::string(cell) + "' is beyond the range of a double" + where);
+    case config::DecimalStatus::kNotANumber: {
+      for (const char c : cell) {
+        if (c == 'n' || c == 'N' || c == 'i' || c == 'I') {
+          throw MeasurementError(file, line, column,
+                                 "'" + std::string(cell) + "' is not a finite number" + where +
+                                     " (leave the cell empty for 'not measured')");
+        }
+      }
+      throw MeasurementError(file, line, column, "'" + std::string(cell) + "' is not a number" + where);
+    }
   }
   v *= scale;
   if (const auto bad = config::check(q, v)) {

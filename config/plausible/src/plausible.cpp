@@ -37,12 +37,14 @@ constexpr std::array<QuantityInfo, static_cast<std::size_t>(Quantity::kCount_)> 
     {"inflation pressure", "Pa", 0.0, 1e8, true, "aircraft tires are inflated to about 1e6 Pa"},
     {"integrator tolerance", "", 1e-14, 0.1, false, "below 1e-14 is under double precision; above 0.1 is no accuracy"},
     {"Magic Formula coefficient", "", -1e6, 1e6, false, "published coefficients are below 1e3 in magnitude"},
-    {"force noise sigma", "N", 0.0, 1e6, true, "a load cell's noise is a fraction of its range"},
-    {"torque noise sigma", "N m", 0.0, 1e6, true, "a torque sensor's noise is a fraction of its range"},
-    {"length noise sigma", "m", 0.0, 100.0, true, "position sensors on a deck resolve millimetres"},
-    {"angle noise sigma", "deg", 0.0, 360.0, true, "a full turn of noise says nothing"},
-    {"speed noise sigma", "m/s", 0.0, 100.0, true, "speed sensors resolve mm/s"},
-    {"friction noise sigma", "", 0.0, 3.0, true, "the friction range itself"},
+    // Noise sigmas: positive (a sidecar states a known noise), above 1e-9 of the unit (no
+    // sensor resolves less; a smaller sigma only overflows the weights 1/sigma).
+    {"force noise sigma", "N", 1e-9, 1e6, false, "a load cell's noise is a fraction of its range"},
+    {"torque noise sigma", "N m", 1e-9, 1e6, false, "a torque sensor's noise is a fraction of its range"},
+    {"length noise sigma", "m", 1e-9, 100.0, false, "position sensors on a deck resolve millimetres"},
+    {"angle noise sigma", "deg", 1e-9, 360.0, false, "a full turn of noise says nothing"},
+    {"speed noise sigma", "m/s", 1e-9, 100.0, false, "speed sensors resolve mm/s"},
+    {"friction noise sigma", "", 1e-9, 3.0, false, "the friction range itself"},
 }};
 
 constexpr bool table_matches_enum() {

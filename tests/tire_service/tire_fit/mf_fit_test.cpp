@@ -153,6 +153,15 @@ TEST(RigCsv, RejectsBadFilesNamingFileLineAndColumn) {
   expect_rig_error("missing_file_does_not_exist.csv", "", 0, 0, "");
 }
 
+TEST(RigCsv, AbsurdFiniteValuesAreRefusedNamingLineAndColumn) {
+  // Issue 9: one 1e308 cell passed the NaN/inf check and changed the fitted coefficients.
+  expect_rig_error("absurd_fy.csv", "fz_N,alpha_deg,fy_N\n2264,1,10\n2264,2,1e308\n", 3, 3, "fy_N");
+  expect_rig_error("absurd_fz.csv", "fz_N,alpha_deg,fy_N\n1e9,1,10\n", 2, 1, "fz_N");
+  expect_rig_error("absurd_phi.csv", "fz_N,phi_per_m,fy_N\n2264,1e6,10\n", 2, 2, "phi_per_m");
+  expect_rig_error("hex.csv", "fz_N,alpha_deg,fy_N\n2264,0x10,10\n", 2, 2, "alpha_deg");
+  expect_rig_error("inf.csv", "fz_N,alpha_deg,fy_N\n2264,1,-inf\n", 2, 3, "fy_N");
+}
+
 TEST(RigCsv, MissingFileIsAnError) {
   EXPECT_THROW(tire_fit::read_rig_csv(testing::TempDir() + "no/such/dir/rig.csv"), RigDataError);
 }
@@ -508,6 +517,44 @@ TEST(MfFit, NamedCoefficientWithoutEffectIsMarkedPoorlyDetermined) {
   EXPECT_EQ(r.parameters[1].name, "PKX1");
   EXPECT_TRUE(r.parameters[1].poorly_determined);
   EXPECT_TRUE(std::isnan(r.parameters[1].std_error));
+  // An ill-conditioned fit is not usable, and says which coefficient.
+  EXPECT_FALSE(r.usable());
+  ASSERT_FALSE(r.problems.empty());
+  EXPECT_NE(r.problems.front().find("PKX1"), std::string::npos) << r.problems.front();
+}
+
+// A solve Ceres cannot even start (weights 1/sigma of 1e300 overflow the residuals) and a
+// solve stopped by the iteration limit both leave FitReport::problems filled.
+TEST(MfFit, FailedOrUnconvergedSolvesAreReportedNotUsable) {
+  MfFixture f;
+  auto mf = tire_model::make_magic_formula_model(f.truth);
+  tire_fit::RigSweepPlan plan = f.plan;
+  plan.camber_deg = {0.0};
+  plan.kappa_sweep = false;
+  RigData data = tire_fit::generate_rig_data(*mf, plan, {20.0, 0.0, 3}, "fy only");
+  for (auto& p : data.points) p.has_fx = p.has_mz = false;
+  tire_fit::FitOptions opt;
+  opt.start = perturbed(f.truth);
+  opt.free_parameters = {"PKY1", "PDY1", "PCY1"};
+  opt.fit_stiffness_curve = false;
+  opt.fy_sigma_N = 1e-300;
+  const tire_fit::FitReport failed = tire_fit::fit_magic_formula(data, opt);
+  // Ceres may even call this CONVERGENCE (an infinite cost does not change): the report
+  // must not be usable all the same.
+  EXPECT_FALSE(failed.usable()) << tire_fit::format_fit_report(failed);
+  EXPECT_NE(tire_fit::format_fit_report(failed).find("not usable"), std::string::npos);
+
+  opt.fy_sigma_N = 20.0;
+  opt.max_iterations = 1;
+  const tire_fit::FitReport stopped = tire_fit::fit_magic_formula(data, opt);
+  EXPECT_EQ(stopped.termination, "NO_CONVERGENCE") << tire_fit::format_fit_report(stopped);
+  EXPECT_FALSE(stopped.usable());
+  ASSERT_FALSE(stopped.problems.empty());
+  EXPECT_NE(stopped.problems.front().find("iteration limit"), std::string::npos) << stopped.problems.front();
+
+  opt.max_iterations = 200;
+  const tire_fit::FitReport good = tire_fit::fit_magic_formula(data, opt);
+  EXPECT_TRUE(good.usable()) << tire_fit::format_fit_report(good);
 }
 
 }  // namespace

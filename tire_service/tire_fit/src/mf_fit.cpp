@@ -190,12 +190,15 @@ std::vector<double> load_levels(const std::vector<double>& loads) {
   return levels;
 }
 
+// Nearest level (levels ascending; ties to the lower one): binary search, so that
+// assigning every point stays n log(levels) however many distinct loads there are.
 int level_index(const std::vector<double>& levels, double fz) {
-  int best = 0;
-  for (std::size_t i = 1; i < levels.size(); ++i) {
-    if (std::abs(levels[i] - fz) < std::abs(levels[best] - fz)) best = static_cast<int>(i);
-  }
-  return best;
+  if (levels.empty()) return 0;
+  const auto it = std::lower_bound(levels.begin(), levels.end(), fz);
+  const auto hi = static_cast<std::size_t>(it - levels.begin());
+  if (hi == 0) return 0;
+  if (hi == levels.size()) return static_cast<int>(levels.size() - 1);
+  return std::abs(levels[hi] - fz) < std::abs(levels[hi - 1] - fz) ? static_cast<int>(hi) : static_cast<int>(hi - 1);
 }
 
 struct DataContent {
@@ -752,16 +755,22 @@ FitReport fit_magic_formula(const RigData& data, const FitOptions& options) {
   std::vector<double> fy_loads;
   for (const RigPoint& p : data.points) if (p.has_fy) fy_loads.push_back(p.fz_N);
   const std::vector<double> levels = load_levels(fy_loads);
-  auto pure = [&](int ch, int level, const std::vector<double>& lv) {
-    std::vector<double> x, y;
+  // Pure-slip points of a channel grouped by load level (one pass per level list).
+  auto group_pure = [&](int ch, const std::vector<double>& lv) {
+    std::vector<std::pair<std::vector<double>, std::vector<double>>> by_level(lv.size());
     for (const RigPoint& p : data.points) {
       if (!measured(p, ch) || p.gamma_rad != 0.0 || p.phi_per_m != 0.0) continue;
-      if (level_index(lv, p.fz_N) != level) continue;
       if (ch == kFx ? p.alpha_rad != 0.0 : p.kappa != 0.0) continue;
+      auto& [x, y] = by_level[static_cast<std::size_t>(level_index(lv, p.fz_N))];
       x.push_back(ch == kFx ? p.kappa : p.alpha_rad);
       y.push_back(value_of(p, ch));
     }
-    return std::make_pair(x, y);
+    return by_level;
+  };
+  const auto fy_pure = group_pure(kFy, levels);
+  auto pure = [&](int ch, int level, const std::vector<double>& lv) {
+    if (ch == kFy && &lv == &levels) return fy_pure[static_cast<std::size_t>(level)];
+    return group_pure(ch, lv)[static_cast<std::size_t>(level)];
   };
 
   TireData start = options.start;
@@ -929,6 +938,11 @@ FitReport fit_magic_formula(const RigData& data, const FitOptions& options) {
   report.final_cost = sr.summary.final_cost;
   report.termination = ceres::TerminationTypeToString(sr.summary.termination_type);
   report.converged = sr.summary.termination_type == ceres::CONVERGENCE;
+  if (!report.converged) {
+    report.problems.push_back("the joint solve ended with " + report.termination + " after " +
+                              std::to_string(sr.summary.iterations.size()) + " iterations: " + sr.summary.message +
+                              (sr.summary.termination_type == ceres::NO_CONVERGENCE ? " (raise the iteration limit)" : ""));
+  }
   report.residual_count = n;
   report.reduced_chi2 = sr.ssr / (n - np);
   set_values(current, free, x);
@@ -940,7 +954,13 @@ FitReport fit_magic_formula(const RigData& data, const FitOptions& options) {
   }
   const double cov_scale = report.noise_given ? 1.0 : report.reduced_chi2;
   report.covariance_ok = sr.covariance_ok;
-  if (!sr.covariance_ok) report.notes.push_back("covariance not computed (Jacobian not evaluable): standard errors unknown");
+  if (!sr.covariance_ok) {
+    report.notes.push_back("covariance not computed (Jacobian not evaluable): standard errors unknown");
+    report.problems.push_back("the covariance could not be computed (the Jacobian is not evaluable at the solution)");
+  }
+  if (!std::isfinite(report.reduced_chi2) || !std::isfinite(report.final_cost)) {
+    report.problems.push_back("the final cost is not finite");
+  }
   for (int i = 0; i < np; ++i) {
     const std::size_t u = static_cast<std::size_t>(i);
     FittedParameter fpar;
@@ -955,8 +975,15 @@ FitReport fit_magic_formula(const RigData& data, const FitOptions& options) {
                          : kNaN;
     fpar.at_bound = at_bound(x[u], free[u].rule);
     if (fpar.at_bound) report.notes.push_back(fpar.name + " is at its bound: its standard error is not meaningful");
-    if (fpar.poorly_determined)
+    if (fpar.poorly_determined) {
       report.notes.push_back(fpar.name + " is poorly determined (in a direction the data do not fix): std error not meaningful");
+      report.problems.push_back("ill-conditioned: " + fpar.name +
+                                " is not determined by these data (drop it from --free, or measure what moves it)");
+    }
+    if (!std::isfinite(fpar.value)) report.problems.push_back(fpar.name + " came out non-finite");
+    if (sr.covariance_ok && !fpar.poorly_determined && !std::isfinite(fpar.std_error)) {
+      report.problems.push_back(fpar.name + " has a non-finite standard error");
+    }
     report.parameters.push_back(fpar);
   }
 
@@ -1054,6 +1081,8 @@ std::string format_fit_report(const FitReport& r) {
     }
   }
   for (const std::string& n : r.notes) o << "  note: " << n << "\n";
+  for (const std::string& p : r.problems) o << "  PROBLEM: " << p << "\n";
+  if (!r.problems.empty()) o << "  the fitted coefficients are not usable\n";
   return o.str();
 }
 

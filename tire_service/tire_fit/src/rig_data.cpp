@@ -1,13 +1,15 @@
 #include "deckhand/tire_fit/rig_data.hpp"
 
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <istream>
 #include <limits>
 #include <ostream>
 #include <sstream>
+
+#include "deckhand/config/decimal.hpp"
+#include "deckhand/config/plausible.hpp"
 
 namespace deckhand::tire_fit {
 
@@ -50,13 +52,35 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
+// Cells of one line, trimmed (a trailing comma gives a trailing empty cell).
 std::vector<std::string> split_csv(const std::string& line) {
   std::vector<std::string> cells;
-  std::string cell;
-  std::istringstream ss(line);
-  while (std::getline(ss, cell, ',')) cells.push_back(trim(cell));
-  if (!line.empty() && line.back() == ',') cells.emplace_back();  // trailing empty cell
-  return cells;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    cells.push_back(trim(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
+    if (comma == std::string::npos) return cells;
+    start = comma + 1;
+  }
+}
+
+// Plausible range of a column's values (in degrees for the angles, before conversion).
+config::Quantity quantity_of(Column c) {
+  using config::Quantity;
+  switch (c) {
+    case Column::fz: return Quantity::kLoad_N;
+    case Column::alpha_deg:
+    case Column::gamma_deg: return Quantity::kSlipAngle_deg;
+    case Column::alpha_rad:
+    case Column::gamma_rad: return Quantity::kSlipAngle_deg;  // checked after conversion to deg
+    case Column::phi: return Quantity::kTurnSlip_per_m;
+    case Column::kappa: return Quantity::kSlipRatio;
+    case Column::fx:
+    case Column::fy: return Quantity::kForce_N;
+    case Column::mz: return Quantity::kTorque_Nm;
+    case Column::unknown: break;
+  }
+  return Quantity::kForce_N;
 }
 
 }  // namespace
@@ -146,11 +170,18 @@ RigData parse_rig_csv(std::istream& in, const std::string& source) {
         if (is_output(c)) continue;  // not measured here
         throw RigDataError(source, line_no, col, names[i], "empty input cell");
       }
-      char* end = nullptr;
-      const double v = std::strtod(cell.c_str(), &end);
-      if (end == cell.c_str() || *end != '\0')
-        throw RigDataError(source, line_no, col, names[i], "not a number: '" + cell + "'");
-      if (!std::isfinite(v)) throw RigDataError(source, line_no, col, names[i], "not finite: '" + cell + "'");
+      double v = 0.0;
+      const config::DecimalStatus st = config::parse_decimal(cell, v);
+      if (st == config::DecimalStatus::kOutOfRange)
+        throw RigDataError(source, line_no, col, names[i], "beyond the range of a double: '" + cell + "'");
+      if (st != config::DecimalStatus::kOk) {
+        const bool nonfinite = cell.find_first_of("nNiI") != std::string::npos;
+        throw RigDataError(source, line_no, col, names[i], (nonfinite ? "not finite: '" : "not a number: '") + cell + "'");
+      }
+      const bool radians = c == Column::alpha_rad || c == Column::gamma_rad;
+      if (const auto bad = config::check(quantity_of(c), radians ? v / kDegToRad : v)) {
+        throw RigDataError(source, line_no, col, names[i], config::describe(*bad));
+      }
       switch (c) {
         case Column::fz:
           if (v < 0.0) throw RigDataError(source, line_no, col, names[i], "negative normal load: " + cell);

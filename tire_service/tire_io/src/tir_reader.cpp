@@ -1,12 +1,12 @@
 #include "deckhand/tire_io/tir_reader.hpp"
 
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 #include <unordered_map>
 
+#include "deckhand/config/decimal.hpp"
 #include "deckhand/tire_io/tire_file_error.hpp"
 
 namespace deckhand::tire_io {
@@ -42,19 +42,9 @@ std::string upper(std::string_view s) {
   return u;
 }
 
-// A decimal number (optional sign, digits, point, exponent), nothing else: no hex, no
-// 'nan' or 'inf' (from_chars would take them), no trailing text.
+// A decimal number (config/decimal.hpp): no 'nan', 'inf', hex or trailing text.
 bool parse_double(const std::string& s, double& out) {
-  if (s.empty()) return false;
-  const char* first = s.data();
-  const char* last = s.data() + s.size();
-  if (*first == '+') ++first;  // from_chars rejects a leading '+'
-  if (first == last || !(std::isdigit(static_cast<unsigned char>(*first)) || *first == '-' || *first == '.')) return false;
-  for (const char* c = first; c != last; ++c) {
-    if (std::isalpha(static_cast<unsigned char>(*c)) && *c != 'e' && *c != 'E') return false;
-  }
-  const auto res = std::from_chars(first, last, out);
-  return res.ec == std::errc() && res.ptr == last;
+  return config::parse_decimal(s, out) == config::DecimalStatus::kOk;
 }
 
 // A table row: whitespace-separated numbers only.
@@ -175,10 +165,11 @@ const TirEntry* TirFile::find_any(std::string_view key) const {
 
 double TirFile::number(const TirEntry& entry) const {
   double v = 0.0;
-  if (entry.quoted || !parse_double(entry.value, v))
-    throw TireFileError(file_name_, entry.line, entry.key, "expected a number, got '" + entry.value + "'");
-  if (!std::isfinite(v))
+  const config::DecimalStatus st = entry.quoted ? config::DecimalStatus::kNotANumber : config::parse_decimal(entry.value, v);
+  if (st == config::DecimalStatus::kOutOfRange)
     throw TireFileError(file_name_, entry.line, entry.key, "'" + entry.value + "' is beyond the range of a double");
+  if (st != config::DecimalStatus::kOk)
+    throw TireFileError(file_name_, entry.line, entry.key, "expected a number, got '" + entry.value + "'");
   return v;
 }
 

@@ -108,17 +108,24 @@ struct FitReport {
   bool noise_given = false;              // all fitted channels had a given sigma
   StiffnessCurveFit stiffness;
   std::vector<std::string> notes;        // warnings (e.g. a parameter at its bound, rank deficiency)
+  // Why the fitted coefficients must not be used (empty: they may): the joint solve did not
+  // end in CONVERGENCE (FAILURE, NO_CONVERGENCE), a fitted value, standard error or the
+  // reduced chi^2 is not finite, the covariance could not be computed, or a named
+  // coefficient is poorly determined (an ill-conditioned fit).
+  std::vector<std::string> problems;
+  bool usable() const { return problems.empty(); }
 };
 
 // Names accepted in FitOptions::free_parameters.
 std::vector<std::string> fittable_parameter_names();
 
 // Fits; throws std::invalid_argument for unusable data or options (no points, a start without
-// FNOMIN, an unknown parameter name, fewer points than parameters).
+// FNOMIN, an unknown parameter name, fewer points than parameters). A fit that ran but must
+// not be trusted returns with FitReport::problems filled (callers must check usable()).
 FitReport fit_magic_formula(const RigData& data, const FitOptions& options);
 
 // Text report: summary, a table (parameter, value, std error, start, unit), the channel RMS,
-// and the stiffness curve.
+// the stiffness curve, notes and problems.
 std::string format_fit_report(const FitReport& report);
 
 }  // namespace deckhand::tire_fit

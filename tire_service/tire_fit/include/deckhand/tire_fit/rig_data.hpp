@@ -9,6 +9,8 @@
 //   - Measured output columns (at least one): fx_N, fy_N, mz_Nm. An empty output cell means
 //     "not measured at this point"; an empty input cell is an error.
 //   - Unknown columns are ignored with a warning (RigData::warnings).
+//   - Cells are plain decimals (config/decimal.hpp) within the plausible range of their
+//     column (config/plausible.hpp: load, slip angle, turn slip, slip ratio, force, torque).
 //   The column names and order of `deckhand tire sweep` output are valid rig CSV.
 // Frames and signs: tire_model/tire_types.hpp (wheel frame W, z down; alpha > 0 gives Fy > 0).
 // Errors: RigDataError names file, line (1-based) and column (1-based index and name).
