@@ -11,6 +11,8 @@
 
 #include "deckhand/sim_core/effects/effect_registry.hpp"
 #include "deckhand/sim_core/effects/effect_set.hpp"
+#include "deckhand/sim_core/effects/switch_spec.hpp"
+#include "deckhand/config/plausible.hpp"
 #include "deckhand/sim_core/io/vehicle_file.hpp"
 #include "deckhand/tire_io/tire_loader.hpp"
 #include "deckhand/workbench/sim_runner.hpp"
@@ -90,6 +92,62 @@ std::string quoted(const std::string& s) {
   return q + "\"";
 }
 
+// Largest file synth writes (rows of the CSV).
+constexpr double kMaxRows = 1e7;
+
+// Every option synth takes, before any work: refuse rather than clamp or ignore.
+void check_config(const SynthConfig& c) {
+  using config::Quantity;
+  const auto require = [](Quantity q, double v, const std::string& what) {
+    if (const auto bad = config::check(q, v)) throw std::invalid_argument("synth: " + what + ": " + config::describe(*bad));
+  };
+  if (const auto bad = sim_core::switch_spec_problem(c.effects)) throw std::invalid_argument("synth: effects: " + *bad);
+  if (c.duration_s) require(Quantity::kDuration_s, *c.duration_s, "duration");
+  require(Quantity::kRate_Hz, c.sample_rate_hz, "sample rate");
+  require(Quantity::kRate_Hz, c.truth_output_rate_hz, "truth output rate");
+  if (c.input_rate_hz != 0.0) require(Quantity::kRate_Hz, c.input_rate_hz, "input rate (0 = at the output samples)");
+  if (!(c.jitter >= 0.0 && c.jitter <= kMaxJitter)) {
+    throw std::invalid_argument("synth: jitter " + yaml_number(c.jitter) + " outside [0, " + yaml_number(kMaxJitter) +
+                                "] (sample k at (k +- jitter/2) dt)");
+  }
+  if (c.truth_deck_mu) require(Quantity::kFriction, *c.truth_deck_mu, "truth deck mu");
+  if (c.truth_deck_mu && !(*c.truth_deck_mu > 0.0)) throw std::invalid_argument("synth: truth deck mu must be positive");
+  for (const auto& [a, b] : c.gaps) {
+    require(Quantity::kTime_s, a, "gap start");
+    require(Quantity::kTime_s, b, "gap end");
+    if (!(a < b)) throw std::invalid_argument("synth: gap " + yaml_number(a) + ":" + yaml_number(b) + " must start before it ends");
+    if (a <= 0.0 && b > 0.0) {
+      throw std::invalid_argument("synth: gap " + yaml_number(a) + ":" + yaml_number(b) +
+                                  " covers t = 0: a record starts at 0, where the sidecar's initial state holds");
+    }
+  }
+  const auto channel_of = [](const std::string& column) -> const ChannelInfo* {
+    const auto us = column.rfind('_');
+    return find_channel(column == "deck_mu" || us == std::string::npos ? column : column.substr(0, us));
+  };
+  for (const auto& [col, sigma] : c.noise) {
+    const ChannelInfo* info = channel_of(col);
+    if (info == nullptr) throw std::invalid_argument("synth: noise: unknown channel column '" + col + "'");
+    if (sigma == 0.0 && !c.noise_in_sidecar) continue;  // noise-free and not stated: fine
+    const Quantity q = info->dimension == Dimension::Force    ? Quantity::kNoiseForce_N
+                       : info->dimension == Dimension::Angle  ? Quantity::kNoiseAngle_deg
+                       : info->dimension == Dimension::Length ? Quantity::kNoiseLength_m
+                       : info->dimension == Dimension::Torque ? Quantity::kNoiseTorque_Nm
+                                                              : Quantity::kNoiseSpeed_mps;
+    require(q, sigma, "noise of " + col + (sigma == 0.0 ? " (0 only with the noise kept out of the sidecar)" : ""));
+  }
+  for (const auto& [col, b] : c.bias) {
+    const ChannelInfo* info = channel_of(col);
+    if (info == nullptr) throw std::invalid_argument("synth: bias: unknown channel column '" + col + "'");
+    const Quantity q = info->dimension == Dimension::Force    ? Quantity::kForce_N
+                       : info->dimension == Dimension::Angle  ? Quantity::kAngle_deg
+                       : info->dimension == Dimension::Length ? Quantity::kDeflection_m
+                       : info->dimension == Dimension::Torque ? Quantity::kTorque_Nm
+                                                              : Quantity::kSpeed_mps;
+    require(q, b, "bias of " + col);
+  }
+}
+
 }  // namespace
 
 double default_noise_sigma(const std::string& column) {
@@ -107,13 +165,25 @@ double default_noise_sigma(const std::string& column) {
 }
 
 SynthResult synthesize(const SynthConfig& cfg) {
+  check_config(cfg);
   sim_core::Scenario sc = sim_core::load_scenario_file(cfg.scenario);
-  if (cfg.duration_s) sc.duration_s = std::min(sc.duration_s, *cfg.duration_s);
+  if (cfg.duration_s) {
+    if (*cfg.duration_s > sc.duration_s) {
+      throw std::invalid_argument("synth: duration " + yaml_number(*cfg.duration_s) + " s is longer than the scenario's " +
+                                  yaml_number(sc.duration_s) + " s (it can only shorten it)");
+    }
+    sc.duration_s = *cfg.duration_s;
+  }
+  const double max_rate = std::max(cfg.sample_rate_hz, cfg.input_rate_hz);
+  if (sc.duration_s * max_rate > kMaxRows) {
+    throw std::invalid_argument("synth: " + yaml_number(sc.duration_s) + " s at " + yaml_number(max_rate) + " Hz is " +
+                                yaml_number(sc.duration_s * max_rate) + " rows, more than " + yaml_number(kMaxRows) +
+                                ": lower the rate or the duration");
+  }
   const sim_core::Scenario& stated = sc;  // what the sidecar claims
 
   // Output sample times (uneven with jitter), then the input logger's uniform grid.
-  if (!(cfg.sample_rate_hz > 0.0)) throw std::invalid_argument("synth: sample rate must be positive");
-  const double jitter = std::clamp(cfg.jitter, 0.0, kMaxJitter);
+  const double jitter = cfg.jitter;
   const double dt = 1.0 / cfg.sample_rate_hz;
   const double t_end = sc.duration_s;
   Gaussian rng(cfg.seed);
@@ -127,7 +197,10 @@ SynthResult synthesize(const SynthConfig& cfg) {
   for (long k = 0;; ++k) {
     // Jitter moves each sample about its nominal time k dt, so the times stay increasing
     // (|jitter| < 1/2 of an interval each side) and the error does not accumulate.
-    const double tk = (static_cast<double>(k) + 0.5 * jitter * (2.0 * rng.uniform() - 1.0)) * dt;
+    double tk = (static_cast<double>(k) + 0.5 * jitter * (2.0 * rng.uniform() - 1.0)) * dt;
+    // Without an input grid the first output sample starts the record, at t = 0 (where the
+    // sidecar's initial state holds; the reader refuses a later start).
+    if (k == 0 && !(cfg.input_rate_hz > 0.0)) tk = 0.0;
     if (tk > t_end + 1e-12) break;
     if (tk >= 0.0 && !in_gap(tk)) t_out.push_back(tk);
   }
@@ -306,6 +379,14 @@ void write_synth(const SynthResult& r, const std::string& csv_path, const std::s
   Measurement m = r.measurement;
   m.csv_path = csv_path;
   write_measurement(m, csv_path, {"synthetic measurement written by deckhand synth"});
+  // What synth writes, compare must read: check it (a failure here is a synth bug).
+  try {
+    ReadOptions ro;
+    ro.known_vehicles.clear();
+    read_measurement(csv_path, ro);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(std::string("synth: the written measurement does not read back (a synth defect): ") + e.what());
+  }
   std::ofstream key(answer_key_path);
   key << r.answer_key_yaml;
   if (!key) throw std::runtime_error("synth: cannot write the answer key " + answer_key_path);

@@ -51,7 +51,7 @@ struct SynthConfig {
   std::optional<double> duration_s;             // shorter than the scenario (tests)
   double truth_output_rate_hz = 200.0;          // truth table rate before sampling (= SimRunner's)
   double sample_rate_hz = 25.0;
-  double jitter = 0.0;                          // 0..0.9: uneven sampling
+  double jitter = 0.0;                          // [0, 0.9]: uneven sampling
   double input_rate_hz = 100.0;                 // input logger rate (0: inputs only at output samples)
   std::vector<std::pair<double, double>> gaps;  // [start_s, end_s): no samples
   std::vector<std::string> outputs = {"probe_fx_N", "probe_fy_N", "heading_deg", "castor_deg", "pos_x_m", "pos_y_m"};
@@ -66,10 +66,16 @@ struct SynthResult {
   std::string answer_key_yaml;                  // what was hidden (for the answers file)
 };
 
-// Throws on a bad scenario, an unknown effect / parameter / channel, or a failed truth run.
+// Throws on a bad scenario, an unknown effect / parameter / channel, or a failed truth run,
+// and (std::invalid_argument, before any work) on options outside their plausible ranges:
+// jitter outside [0, 0.9], a duration longer than the scenario's, a gap covering t = 0 or
+// ending before it starts, noise sigmas that a sidecar could not state (0 only with
+// noise_in_sidecar = false), biases, rates or deck friction out of range, contradictory
+// effect switches, more than 1e7 rows. Without an input grid the first sample is at 0.
 SynthResult synthesize(const SynthConfig& config);
 
-// Writes csv + sidecar and the answer key; creates folders as needed.
+// Writes csv + sidecar and the answer key; creates folders as needed. The written
+// measurement is read back with the reader's rules (what synth writes, compare reads).
 void write_synth(const SynthResult& result, const std::string& csv_path, const std::string& answer_key_path);
 
 // Default sigma of a column (by its channel's dimension).
