@@ -6,6 +6,8 @@ deckhand_add_executable(deckhand
     tire_plot.cpp
     run_command.cpp
     workbench_commands.cpp
+    option_checks.cpp
+    staged_outputs.cpp
   DEPS deckhand::tire_model deckhand::tire_io deckhand::tire_fit deckhand::report deckhand::sim_core deckhand::workbench_sim deckhand::workbench_report CLI11::CLI11 spdlog::spdlog
 )
 target_include_directories(deckhand PRIVATE ${PROJECT_SOURCE_DIR})

@@ -8,6 +8,8 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/option_checks.hpp"
+#include "cli/staged_outputs.hpp"
 #include "deckhand/report/svg_plot.hpp"
 #include "deckhand/sim_core/batch/batch_run.hpp"
 #include "deckhand/sim_core/io/scenario_file.hpp"
@@ -74,6 +76,11 @@ void write_plot(const std::string& path, const sim_core::RunResult& r) {
 }
 
 int run(const RunArgs& a) {
+  // Outputs under temporary names until everything (run, CSV, plot) has succeeded.
+  StagedOutputs outputs({a.scenario});
+  const std::string out_csv = outputs.stage_measurement(a.out, "--out");
+  const std::string out_plot = outputs.stage(a.plot, "--plot");
+  check_effect_switches(a.effects, "--effects");
   const sim_core::Scenario sc = sim_core::load_scenario_file(a.scenario);
   sim_core::RunOptions opt;
   if (!a.tire_model.empty()) opt.tire_model = a.tire_model;
@@ -85,7 +92,7 @@ int run(const RunArgs& a) {
     if (dot == std::string::npos || eq == std::string::npos || eq < dot) {
       throw std::invalid_argument("--effect-param expects effect.parameter=value, got '" + s + "'");
     }
-    opt.effect_parameters.emplace_back(s.substr(0, dot), s.substr(dot + 1, eq - dot - 1), std::stod(s.substr(eq + 1)));
+    opt.effect_parameters.emplace_back(s.substr(0, dot), s.substr(dot + 1, eq - dot - 1), parse_option_number(s.substr(eq + 1), "--effect-param"));
   }
   opt.integrator.rtol = a.rtol;
   opt.integrator.atol = a.atol;
@@ -122,13 +129,14 @@ int run(const RunArgs& a) {
      << " s wall, real-time factor " << std::setprecision(0) << r.realtime_factor << "x\n";
   if (!a.out.empty()) {
     sim_core::RunInfo info = r.info;
-    sim_core::write_run(a.out, r.table, info);
+    sim_core::write_run(out_csv, r.table, info);
     os << "wrote         " << a.out << " + " << sim_core::sidecar_path(a.out) << "\n";
   }
   if (!a.plot.empty()) {
-    write_plot(a.plot, r);
+    write_plot(out_plot, r);
     os << "plot          " << a.plot << "\n";
   }
+  outputs.commit();
   std::cout << os.str();
   return 0;
 }
@@ -144,9 +152,11 @@ void add_run_command(CLI::App& app) {
   cmd->add_flag("--no-transient", args->no_transient, "Steady-state tires at the kinematic slips");
   cmd->add_option("--effects", args->effects, "Effects relative to the default model, e.g. +turn_slip,-castor_friction");
   cmd->add_option("--effect-param", args->effect_params, "Effect parameter, e.g. castor_friction.torque_Nm=120");
-  cmd->add_option("--rtol", args->rtol, "CVODE relative tolerance")->check(CLI::PositiveNumber);
-  cmd->add_option("--atol", args->atol, "CVODE absolute tolerance (scaled per state)")->check(CLI::PositiveNumber);
-  cmd->add_option("--output-rate", args->output_rate_hz, "Output rate, Hz (default: the scenario's)");
+  cmd->add_option("--rtol", args->rtol, "CVODE relative tolerance")->check(plausible(config::Quantity::kTolerance));
+  cmd->add_option("--atol", args->atol, "CVODE absolute tolerance (scaled per state)")
+      ->check(plausible(config::Quantity::kTolerance));
+  cmd->add_option("--output-rate", args->output_rate_hz, "Output rate, Hz (default: the scenario's)")
+      ->check(plausible(config::Quantity::kRate_Hz));
   cmd->add_option("--out", args->out, "Output CSV (the YAML sidecar goes next to it)");
   cmd->add_option("--plot", args->plot, "SVG plot of the main channels");
   cmd->callback([args]() {

@@ -1,6 +1,7 @@
 // The validation workbench on the command line: `deckhand compare`, `deckhand diagnose`,
 // `deckhand synth`. Thin adapters over deckhand::workbench (statistics, reports) and
 // deckhand::workbench_sim (the sim_core model runner, the synthetic data generator).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
@@ -11,7 +12,11 @@
 #include <thread>
 #include <vector>
 
+#include "cli/cli_errors.hpp"
 #include "cli/commands.hpp"
+#include "cli/option_checks.hpp"
+#include "cli/staged_outputs.hpp"
+#include "deckhand/config/decimal.hpp"
 #include "deckhand/report/html_report.hpp"
 #include "deckhand/workbench/json_output.hpp"
 #include "deckhand/workbench/measurement.hpp"
@@ -30,6 +35,56 @@ constexpr int kAddIterationFactor = 3;  // --add fits one candidate: 3x diagnose
 // then a polish with a finer finite-difference step (fraction of the bound range): a
 // sliding deck makes the probe force sensitive to mu at the 1e-3 level.
 constexpr double kAddStepFraction = 1e-4;
+constexpr int kMaxThreads = 1024;
+constexpr int kMaxIterations = 10000;
+
+// --effects on every command that runs the model.
+CLI::Validator effect_switches() {
+  return CLI::Validator(
+      [](std::string& s) {
+        try {
+          check_effect_switches(s, "--effects");
+        } catch (const CLI::ValidationError& e) {
+          return std::string(e.what());
+        }
+        return std::string();
+      },
+      "+EFFECT,-EFFECT,...", "effect_switches");
+}
+
+// A plain decimal in [lo, hi].
+CLI::Validator plausible_range(double lo, double hi) {
+  std::ostringstream range;
+  range << "[" << lo << ", " << hi << "]";
+  return CLI::Validator(
+      [lo, hi, r = range.str()](std::string& s) -> std::string {
+        double v = 0.0;
+        if (config::parse_decimal(s, v) != config::DecimalStatus::kOk) return "'" + s + "' is not a number";
+        if (!(v >= lo && v <= hi)) return "'" + s + "' outside " + r;
+        return "";
+      },
+      "NUMBER in " + range.str(), "range");
+}
+
+// Refuses (exit code 2) a comparison whose metrics must not be reported.
+void require_trustworthy(const wb::CompareResult& r, const std::string& what) {
+  const std::vector<std::string> problems = wb::comparison_problems(r);
+  if (problems.empty()) return;
+  std::string text = what + " must not be reported (nothing written):";
+  for (const auto& p : problems) text += "\n  " + p;
+  throw NotTrustworthy(text);
+}
+
+// The files a command on `measurements` reads: CSVs and sidecars, and the model config.
+std::vector<std::string> input_files(const std::vector<std::string>& measurements, const std::string& model) {
+  std::vector<std::string> in;
+  for (const auto& m : measurements) {
+    in.push_back(m);
+    in.push_back(wb::sidecar_path(m));
+  }
+  if (!model.empty()) in.push_back(model);
+  return in;
+}
 
 // Options shared by the commands that run the model.
 struct ModelArgs {
@@ -48,15 +103,18 @@ struct ModelArgs {
 void add_model_options(CLI::App* cmd, ModelArgs& a) {
   cmd->add_option("--model", a.model, "Model configuration file (YAML: effects, effect_parameters, deck_mu, tires)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--effects", a.effects, "Effects relative to the default model, e.g. +turn_slip,-nonlinear_relaxation");
+  cmd->add_option("--effects", a.effects, "Effects relative to the default model, e.g. +turn_slip,-nonlinear_relaxation")
+      ->check(effect_switches());
   cmd->add_option("--effect-param", a.effect_params, "Effect parameter, e.g. castor_friction.torque_Nm=120");
   cmd->add_option("--effect-channel", a.effect_channels, "Channel of a measurement effect, e.g. sensor_bias=probe_fy_N");
   cmd->add_option("--tire-model", a.tire_model, "Model tire on every wheel: mf, similarity, smiley_horne, brush");
   cmd->add_flag("--no-transient", a.steady, "Steady-state tires in the model");
-  cmd->add_option("--rtol", a.rtol, "CVODE relative tolerance of the model runs")->check(CLI::PositiveNumber);
-  cmd->add_option("--threads", a.threads, "Threads for the candidate fits (default: hardware threads)");
+  cmd->add_option("--rtol", a.rtol, "CVODE relative tolerance of the model runs")
+      ->check(plausible(config::Quantity::kTolerance));
+  cmd->add_option("--threads", a.threads, "Threads for the candidate fits (default: hardware threads)")
+      ->check(CLI::Range(1, kMaxThreads));
   cmd->add_option("--max-iterations", a.max_iterations, "Levenberg-Marquardt iterations per fit")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, kMaxIterations));
   cmd->add_flag("-q,--quiet", a.quiet, "No progress messages on stderr");
 }
 
@@ -74,7 +132,8 @@ wb::ModelFile model_from(const ModelArgs& a) {
     if (dot == std::string::npos || eq == std::string::npos || eq < dot) {
       throw std::invalid_argument("--effect-param '" + s + "': expected effect.parameter=value");
     }
-    mf.setup.effect_parameters.emplace_back(s.substr(0, dot), s.substr(dot + 1, eq - dot - 1), std::stod(s.substr(eq + 1)));
+    mf.setup.effect_parameters.emplace_back(s.substr(0, dot), s.substr(dot + 1, eq - dot - 1),
+                                            parse_option_number(s.substr(eq + 1), "--effect-param"));
   }
   for (const auto& s : a.effect_channels) {
     const auto eq = s.find('=');
@@ -124,11 +183,16 @@ std::string describe_added(const wb::AddedEffect& a) {
 
 void run_compare(const CompareArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
+  StagedOutputs outputs(input_files({a.measurement}, a.model.model));
+  const std::string out_json = outputs.stage(a.json, "--json");
+  const std::string out_model = outputs.stage(a.save_model, "--save-model");
+  const std::string out_report = outputs.stage(a.report, "--report");
   const wb::Measurement m = wb::read_measurement(a.measurement);
   const wb::ModelFile mf = model_from(a.model);
   const wb::SimRunner runner(mf.runner);
   progress(a.model, "running the model on " + a.measurement + " (" + fmt(m.time_s.back(), 4) + " s)");
   const wb::CompareResult base = wb::compare(m, runner.run(m, mf.setup));
+  require_trustworthy(base, "compare: the baseline comparison of " + a.measurement);
 
   std::cout << "compare: " << a.measurement << "\nmodel effects: ";
   for (std::size_t i = 0; i < base.effects.size(); ++i) std::cout << (i ? ", " : "") << base.effects[i];
@@ -150,6 +214,7 @@ void run_compare(const CompareArgs& a) {
     ad = wb::refine_added(runner, ms, setup, {ad}, fit_opt).front();
     setup = ad.setup;
     wb::CompareResult after = wb::compare(m, runner.run(m, setup));
+    require_trustworthy(after, "compare: the comparison with " + ad.candidate + " added");
     std::cout << "\n+ " << describe_added(ad) << "\n"
               << report::table_to_text(wb::before_after_table(steps.back().second, after));
     steps.emplace_back(ad.candidate, std::move(after));
@@ -193,14 +258,12 @@ void run_compare(const CompareArgs& a) {
       js.push_back(s);
     }
     doc["steps"] = js;
-    wb::write_json(doc, a.json);
-    std::cout << "\nwrote " << a.json << "\n";
+    wb::write_json(doc, out_json);
   }
   if (!a.save_model.empty()) {
     wb::ModelFile out = mf;
     out.setup = setup;
-    wb::write_model_file(a.save_model, out);
-    std::cout << "wrote " << a.save_model << "\n";
+    wb::write_model_file(out_model, out);
   }
   if (!a.report.empty()) {
     report::HtmlReport page("deckhand compare: " + a.measurement);
@@ -210,9 +273,12 @@ void run_compare(const CompareArgs& a) {
     }
     wb::add_compare_section(page, base, "Baseline model against the measurement");
     if (steps.size() > 1) wb::add_compare_section(page, steps.back().second, "Model with " + steps.back().first);
-    page.write(a.report);
-    std::cout << "report: " << a.report << "\n";
+    page.write(out_report);
   }
+  outputs.commit();
+  if (!a.json.empty()) std::cout << "\nwrote " << a.json << "\n";
+  if (!a.save_model.empty()) std::cout << "wrote " << a.save_model << "\n";
+  if (!a.report.empty()) std::cout << "report: " << a.report << "\n";
   progress(a.model, "done in " + fmt(seconds_since(t0), 3) + " s (" + std::to_string(runner.simulations()) +
                         " simulations)");
 }
@@ -229,6 +295,9 @@ struct DiagnoseArgs {
 
 void run_diagnose(const DiagnoseArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
+  StagedOutputs outputs(input_files(a.measurements, a.model.model));
+  const std::string out_json = outputs.stage(a.json, "--json");
+  const std::string out_report = outputs.stage(a.report, "--report");
   std::vector<wb::Measurement> ms;
   for (const auto& p : a.measurements) ms.push_back(wb::read_measurement(p));
   const wb::ModelFile mf = model_from(a.model);
@@ -237,12 +306,34 @@ void run_diagnose(const DiagnoseArgs& a) {
   po.deck_mu = !a.no_deck_mu;
   progress(a.model, "baseline runs on " + std::to_string(ms.size()) + " measurement(s)");
   wb::StudyProblem study = wb::build_study(runner, ms, mf.setup, po);
+  for (const auto& b : study.baselines) require_trustworthy(b, "diagnose: the baseline comparison of " + b.measurement);
+  if (static_cast<std::size_t>(study.r0.size()) < wb::kMinDiagnoseResiduals) {
+    throw NotTrustworthy("diagnose: " + std::to_string(study.r0.size()) + " weighted residuals; a verdict needs at least " +
+                         std::to_string(wb::kMinDiagnoseResiduals) + " (nothing written)");
+  }
   wb::restrict_candidates(study.problem, a.candidates);
   if (study.problem.candidates.empty()) throw std::invalid_argument("diagnose: no candidate left (--candidates)");
   const wb::DiagnoseOptions opt = diagnose_options(a.model);
   progress(a.model, "screening " + std::to_string(study.problem.candidates.size()) + " candidates on " +
                         std::to_string(opt.threads) + " thread(s); each fit runs the simulation several times");
   const wb::DiagnoseResult d = wb::diagnose(study.problem, opt);
+  {
+    // A verdict from candidates that could not be evaluated says nothing about them.
+    std::string failed;
+    std::size_t n_failed = 0;
+    for (const auto& c : d.candidates) {
+      if (!c.fit_ok) {
+        failed += (failed.empty() ? "" : ", ") + c.name;
+        ++n_failed;
+      }
+    }
+    const auto verdict = std::find_if(d.candidates.begin(), d.candidates.end(),
+                                      [&](const wb::CandidateResult& c) { return c.name == d.verdict; });
+    if (n_failed == d.candidates.size() || (verdict != d.candidates.end() && !verdict->fit_ok)) {
+      throw NotTrustworthy("diagnose: the candidate fits failed (" + failed + "): no verdict (nothing written)");
+    }
+    if (n_failed > 0) std::cerr << "deckhand: warning: these candidates could not be fitted and are not ruled out: " << failed << "\n";
+  }
 
   std::cout << "diagnose:";
   for (const auto& p : a.measurements) std::cout << " " << p;
@@ -274,8 +365,7 @@ void run_diagnose(const DiagnoseArgs& a) {
   if (!a.json.empty()) {
     nlohmann::json doc = wb::diagnose_to_json(d);
     doc["measurements"] = a.measurements;
-    wb::write_json(doc, a.json);
-    std::cout << "wrote " << a.json << "\n";
+    wb::write_json(doc, out_json);
   }
   if (!a.report.empty()) {
     report::HtmlReport page("deckhand diagnose");
@@ -285,9 +375,11 @@ void run_diagnose(const DiagnoseArgs& a) {
                                              " %). " + d.reason);
     wb::add_diagnose_section(page, d, study.layouts.front(), study.baselines.front(), study.r0);
     for (const auto& b : study.baselines) wb::add_compare_section(page, b, "Baseline model against " + b.measurement);
-    page.write(a.report);
-    std::cout << "report: " << a.report << "\n";
+    page.write(out_report);
   }
+  outputs.commit();
+  if (!a.json.empty()) std::cout << "wrote " << a.json << "\n";
+  if (!a.report.empty()) std::cout << "report: " << a.report << "\n";
   progress(a.model, "done in " + fmt(seconds_since(t0), 3) + " s (" + std::to_string(runner.simulations()) +
                         " simulations)");
 }
@@ -299,15 +391,17 @@ struct SynthArgs {
   std::string channels;
   std::string out;
   std::string answers;
-  double truth_deck_mu = -1.0;
+  double truth_deck_mu = 0.0;
   double duration_s = 0.0;
   std::string truth_tire;
+  const CLI::Option* truth_deck_mu_option = nullptr;
+  const CLI::Option* duration_option = nullptr;
 };
 
 std::pair<std::string, double> key_value(const std::string& s, const std::string& option) {
   const auto eq = s.find('=');
   if (eq == std::string::npos) throw std::invalid_argument(option + " '" + s + "': expected column=value");
-  return {s.substr(0, eq), std::stod(s.substr(eq + 1))};
+  return {s.substr(0, eq), parse_option_number(s.substr(eq + 1), option)};
 }
 
 void run_synth(SynthArgs& a) {
@@ -318,7 +412,8 @@ void run_synth(SynthArgs& a) {
     if (dot == std::string::npos || eq == std::string::npos || eq < dot) {
       throw std::invalid_argument("--effect-param '" + s + "': expected effect.parameter=value");
     }
-    c.effect_parameters.emplace_back(s.substr(0, dot), s.substr(dot + 1, eq - dot - 1), std::stod(s.substr(eq + 1)));
+    c.effect_parameters.emplace_back(s.substr(0, dot), s.substr(dot + 1, eq - dot - 1),
+                                     parse_option_number(s.substr(eq + 1), "--effect-param"));
   }
   for (const auto& s : a.effect_channels) {
     const auto eq = s.find('=');
@@ -330,7 +425,8 @@ void run_synth(SynthArgs& a) {
   for (const auto& s : a.gaps) {
     const auto colon = s.find(':');
     if (colon == std::string::npos) throw std::invalid_argument("--gap '" + s + "': expected start_s:end_s");
-    c.gaps.emplace_back(std::stod(s.substr(0, colon)), std::stod(s.substr(colon + 1)));
+    c.gaps.emplace_back(parse_option_number(s.substr(0, colon), "--gap", config::Quantity::kTime_s),
+                        parse_option_number(s.substr(colon + 1), "--gap", config::Quantity::kTime_s));
   }
   if (!a.channels.empty()) {
     c.outputs.clear();
@@ -340,13 +436,17 @@ void run_synth(SynthArgs& a) {
       if (!tok.empty()) c.outputs.push_back(tok);
     }
   }
-  if (a.truth_deck_mu > 0.0) c.truth_deck_mu = a.truth_deck_mu;
-  if (a.duration_s > 0.0) c.duration_s = a.duration_s;
+  if (a.truth_deck_mu_option->count() > 0) c.truth_deck_mu = a.truth_deck_mu;
+  if (a.duration_option->count() > 0) c.duration_s = a.duration_s;
   if (!a.truth_tire.empty()) c.truth_tire = a.truth_tire;
+  const std::string answers = a.answers.empty() ? a.out.substr(0, a.out.rfind('.')) + ".answers.yaml" : a.answers;
+  StagedOutputs outputs({c.scenario});
+  const std::string out_csv = outputs.stage_measurement(a.out, "--out");
+  const std::string out_answers = outputs.stage(answers, "--answers");
   std::cerr << "[deckhand] truth run of " << c.scenario << std::endl;
   const wb::SynthResult r = wb::synthesize(c);
-  const std::string answers = a.answers.empty() ? a.out.substr(0, a.out.rfind('.')) + ".answers.yaml" : a.answers;
-  wb::write_synth(r, a.out, answers);
+  wb::write_synth(r, out_csv, out_answers);
+  outputs.commit();
   std::cout << "wrote " << a.out << " + " << wb::sidecar_path(a.out) << " (" << r.measurement.time_s.size()
             << " samples)\nanswer key: " << answers << "\n";
 }
@@ -399,15 +499,21 @@ void add_workbench_commands(CLI::App& app) {
     cmd->add_option("scenario", a->cfg.scenario, "Scenario file (data/scenarios/*.yaml)")->required()->check(CLI::ExistingFile);
     cmd->add_option("--out", a->out, "Measurement CSV to write (sidecar next to it)")->required();
     cmd->add_option("--answers", a->answers, "Answer key file (default: <out stem>.answers.yaml)");
-    cmd->add_option("--effects", a->cfg.effects, "Truth effects relative to the default model, e.g. +turn_slip");
+    cmd->add_option("--effects", a->cfg.effects, "Truth effects relative to the default model, e.g. +turn_slip")
+        ->check(effect_switches());
     cmd->add_option("--effect-param", a->effect_params, "Truth effect parameter, e.g. castor_friction.torque_Nm=300");
     cmd->add_option("--effect-channel", a->effect_channels, "Channel of a truth measurement effect, e.g. sensor_delay=heading_deg");
     cmd->add_option("--truth-tire", a->truth_tire, "Truth tire model on every wheel (e.g. brush)");
-    cmd->add_option("--truth-deck-mu", a->truth_deck_mu, "Real deck friction (the sidecar keeps the scenario's)");
-    cmd->add_option("--duration", a->duration_s, "Shorter duration than the scenario's, s");
-    cmd->add_option("--rate", a->cfg.sample_rate_hz, "Sample rate, Hz")->check(CLI::PositiveNumber);
-    cmd->add_option("--jitter", a->cfg.jitter, "Uneven sampling: sample k at (k +- jitter/2) dt, 0..0.9");
-    cmd->add_option("--input-rate", a->cfg.input_rate_hz, "Input (claw) logger rate, Hz; 0 = at the output samples");
+    a->truth_deck_mu_option =
+        cmd->add_option("--truth-deck-mu", a->truth_deck_mu, "Real deck friction (the sidecar keeps the scenario's)")
+            ->check(plausible_positive(config::Quantity::kFriction));
+    a->duration_option = cmd->add_option("--duration", a->duration_s, "Shorter duration than the scenario's, s")
+                             ->check(plausible(config::Quantity::kDuration_s));
+    cmd->add_option("--rate", a->cfg.sample_rate_hz, "Sample rate, Hz")->check(plausible(config::Quantity::kRate_Hz));
+    cmd->add_option("--jitter", a->cfg.jitter, "Uneven sampling: sample k at (k +- jitter/2) dt, 0..0.9")
+        ->check(plausible_range(0.0, 0.9));
+    cmd->add_option("--input-rate", a->cfg.input_rate_hz, "Input (claw) logger rate, Hz; 0 = at the output samples")
+        ->check(plausible_or_zero(config::Quantity::kRate_Hz, "inputs at the output samples"));
     cmd->add_option("--gap", a->gaps, "Drop samples in start_s:end_s (repeatable)");
     cmd->add_option("--channels", a->channels, "Output columns to write, comma separated");
     cmd->add_option("--noise", a->noise, "Noise sigma of a column, e.g. probe_fy_N=100 (repeatable)");

@@ -96,7 +96,7 @@ std::vector<std::string> comparison_problems(const CompareResult& r) {
                     std::to_string(c.first_missing_s) + " s)");
     }
     if (m.samples < kMinCompareSamples) {
-      out.push_back(c.column + ": " + std::to_string(m.samples) + " samples with both model and measurement; metrics need at least " +
+      out.push_back(c.column + ": " + std::to_string(m.samples) + " sample(s) with both model and measurement; metrics need at least " +
                     std::to_string(kMinCompareSamples));
     } else if (!std::isfinite(m.rms) || !std::isfinite(m.max_abs_error) || !std::isfinite(m.bias)) {
       out.push_back(c.column + ": non-finite error metric (RMS " + std::to_string(m.rms) + ")");
