@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "cli/cli_errors.hpp"
 #include "deckhand/report/svg_plot.hpp"
 #include "deckhand/tire_model/curve_analysis.hpp"
 #include "deckhand/tire_model/model_registry.hpp"
@@ -36,6 +37,12 @@ std::string print_characteristic_table(const tire_model::TireData& data, const s
     const auto c = model->characteristics(fz, mu, opt);
     const double trail = tire_model::pneumatic_trail_at_zero_slip_m(*model, fz, mu, opt);
     const double sigma = c.cornering_stiffness_N_per_rad / p.lateral.carcass_stiffness_N_per_m;
+    for (double v : {c.cornering_stiffness_N_per_rad, c.peak_fy_N, c.peak_alpha_rad, sigma, trail}) {
+      if (!std::isfinite(v)) {
+        throw NotTrustworthy("tire table: the " + model_name + " model of " + p.source +
+                             " gives a non-finite characteristic at Fz = " + std::to_string(fz) + " N");
+      }
+    }
     std::snprintf(line, sizeof line, "%10.0f %14.0f %12.2f %10.0f %10.3f %10.2f %12.3f %10.4f\n", fz,
                   c.cornering_stiffness_N_per_rad, c.cornering_stiffness_N_per_rad / fz, c.peak_fy_N,
                   c.peak_fy_N / fz, c.peak_alpha_rad / kDeg, sigma, trail);
@@ -81,6 +88,11 @@ void write_tire_curve_plot(const std::vector<tire_model::TireData>& tires, const
           const double a_deg = -kPlotAlphaMaxDeg + 2.0 * kPlotAlphaMaxDeg * i / (kPlotPoints - 1);
           in.alpha_rad = a_deg * kDeg;
           const auto fm = model->evaluate(in, opt);
+          if (!std::isfinite(fm.fy_N) || !std::isfinite(fm.mz_Nm)) {
+            throw NotTrustworthy("tire plot: the " + model_name + " model of " + data.properties.source +
+                                 " gives a non-finite force at alpha = " + std::to_string(a_deg) + " deg, Fz = " +
+                                 std::to_string(fz) + " N");
+          }
           sfy.x.push_back(a_deg);
           sfy.y.push_back(fm.fy_N);
           smz.x.push_back(a_deg);

@@ -7,3 +7,12 @@ add_test(NAME cli.tire_sweep_prints_stable_columns
 add_test(NAME cli.run_writes_measurement_csv_and_sidecar_with_effects
   COMMAND ${CMAKE_COMMAND} -DDECKHAND=$<TARGET_FILE:deckhand> -DSRC=${PROJECT_SOURCE_DIR}
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run_test -P ${CMAKE_CURRENT_SOURCE_DIR}/run_test.cmake)
+
+# Issue 9: corrupted files and abused options against the real binary (exit codes, messages
+# naming the place, nothing written).
+deckhand_add_test(cli_bad_input_test
+  SOURCES bad_input_test.cpp
+  LABELS cli
+)
+target_compile_definitions(cli_bad_input_test PRIVATE DECKHAND_EXE="$<TARGET_FILE:deckhand>")
+add_dependencies(cli_bad_input_test deckhand)
