@@ -11,9 +11,31 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(DECKHAND_BUILD_TESTS "Build the test suite" ON)
 option(DECKHAND_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# Sanitizers for the whole build, e.g. -DDECKHAND_SANITIZE=address,undefined (g++ or clang;
+# use a build folder of its own). Any UBSan report aborts the test that triggered it.
+set(DECKHAND_SANITIZE "" CACHE STRING "Sanitizers for all code, e.g. address,undefined (empty: none)")
+# libFuzzer targets of the input readers (fuzz/); needs clang: scripts/fuzz.sh.
+option(DECKHAND_FUZZ "Build the libFuzzer targets (clang only; see scripts/fuzz.sh)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(Deckhand)
+
+if(DECKHAND_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "DECKHAND_FUZZ needs clang (libFuzzer): use scripts/fuzz.sh")
+  endif()
+  if(DECKHAND_SANITIZE STREQUAL "")
+    set(DECKHAND_SANITIZE "address,undefined")
+  endif()
+  # Coverage instrumentation for every library the fuzz targets link.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  # clang warns differently from g++; the g++ build keeps warnings as errors.
+  list(REMOVE_ITEM DECKHAND_WARNINGS -Werror)
+endif()
+if(NOT DECKHAND_SANITIZE STREQUAL "")
+  add_compile_options(-fsanitize=${DECKHAND_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=${DECKHAND_SANITIZE})
+endif()
 
 # Third-party libraries, all from Debian packages (scripts/setup-debian.sh).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -40,6 +62,7 @@ add_subdirectory(report)
 add_subdirectory(sim_core)
 add_subdirectory(workbench)
 add_subdirectory(cli)
+add_subdirectory(fuzz)
 if(DECKHAND_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

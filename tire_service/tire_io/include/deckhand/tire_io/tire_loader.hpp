@@ -13,4 +13,9 @@ namespace deckhand::tire_io {
 
 tire_model::TireData load_tire_data(const std::string& path);
 
+enum class TireFileFormat { kTir, kYaml };
+
+// Same from text in memory (`file_name` names it in errors).
+tire_model::TireData parse_tire_data(const std::string& text, const std::string& file_name, TireFileFormat format);
+
 }  // namespace deckhand::tire_io
