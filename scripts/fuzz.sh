@@ -5,7 +5,8 @@
 # corpus of earlier runs (build-fuzz/corpus/<target>, not committed). Prints executions,
 # corpus size and findings per target; a finding (crash, sanitizer report, leak, timeout,
 # out-of-memory, or a broken reader contract, fuzz/fuzz_support.hpp) is saved under
-# build-fuzz/artifacts/<target>/ and makes the script exit non-zero. Copy a finding into
+# build-fuzz/artifacts/<target>/ (emptied at the start of each run) and makes the script
+# exit non-zero. Copy a finding into
 # fuzz/corpus/<target>/ once fixed: the test suite replays that folder.
 #
 # Usage: scripts/fuzz.sh [seconds per target, default 60] [target ...]
@@ -55,6 +56,7 @@ printf "%-22s %12s %10s %8s %s\n" target executions exec/s corpus findings
 for t in "${targets[@]}"; do
   corpus="$build/corpus/$t"
   artifacts="$build/artifacts/$t"
+  rm -rf "$artifacts"  # findings of an earlier run: copy them to fuzz/corpus/<target>/ before re-running
   mkdir -p "$corpus" "$artifacts"
   extra=()
   [ -d "fuzz/corpus/$t" ] && extra+=("fuzz/corpus/$t")
@@ -68,15 +70,15 @@ for t in "${targets[@]}"; do
   rc=$?
   set -e
   rm -rf "$work"
-  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | awk '{s += $2} END {print s + 0}')
-  rate=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | awk '{s += $2} END {print s + 0}')
+  execs=$(grep -a -o 'stat::number_of_executed_units: *[0-9]*' "$log" | awk '{s += $2} END {print s + 0}')
+  rate=$(grep -a -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | awk '{s += $2} END {print s + 0}')
   size=$(find "$corpus" -type f | wc -l)
   found=$(find "$artifacts" -type f | wc -l)
   printf "%-22s %12s %10s %8s %s\n" "$t" "$execs" "$rate" "$size" "$found"
   if [ "$rc" -ne 0 ] || [ "$found" -ne 0 ]; then
     status=1
     echo "fuzz: $t: finding(s) in $artifacts (log: $log):" >&2
-    grep -E "deckhand fuzz finding|ERROR: (AddressSanitizer|libFuzzer|LeakSanitizer)|runtime error|SUMMARY" "$log" | head -5 >&2 || true
+    grep -a -E "deckhand fuzz finding|ERROR: (AddressSanitizer|libFuzzer|LeakSanitizer)|runtime error|SUMMARY" "$log" | head -5 >&2 || true
   fi
 done
 exit $status

@@ -365,7 +365,8 @@ Sidecar read_sidecar(const std::string& yaml_path, const std::vector<std::string
           options.known_vehicles.end()) {
     const std::filesystem::path as_path =
         std::filesystem::path(yaml_path).parent_path() / std::filesystem::path(s.vehicle);
-    if (!std::filesystem::exists(as_path)) {
+    std::error_code ec;
+    if (!std::filesystem::exists(as_path, ec)) {  // error_code: a name too long for the system is "not found"
       std::string names;
       for (const auto& n : options.known_vehicles) names += (names.empty() ? "" : ", ") + n;
       y.fail("vehicle", "unknown vehicle '" + s.vehicle + "' (known: " + names +
@@ -429,7 +430,9 @@ Sidecar read_sidecar(const std::string& yaml_path, const std::vector<std::string
 
 Measurement read_measurement(const std::string& csv_path, const ReadOptions& options) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(csv_path, ec)) throw MeasurementError(csv_path, 0, 0, "not a regular file");
+  if (std::filesystem::exists(csv_path, ec) && !std::filesystem::is_regular_file(csv_path, ec)) {
+    throw MeasurementError(csv_path, 0, 0, "not a regular file");
+  }
   std::ifstream f(csv_path, std::ios::binary);
   if (!f) throw MeasurementError(csv_path, 0, 0, "cannot open file");
   // One copy of the file in memory, read in one go.
@@ -441,7 +444,7 @@ Measurement read_measurement(const std::string& csv_path, const ReadOptions& opt
   text = std::string();
   m.csv_path = csv_path;
   const std::string yaml = sidecar_path(csv_path);
-  if (!std::filesystem::exists(yaml)) {
+  if (!std::filesystem::exists(yaml, ec)) {
     throw MeasurementError(yaml, 0, 0, "missing sidecar (every measurement CSV needs one)");
   }
   std::vector<std::string> columns;

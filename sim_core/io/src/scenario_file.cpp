@@ -149,7 +149,8 @@ Scenario load_scenario_file(const std::string& path) {
   sc.notes = top.string_or("notes", "");
   sc.vehicle = top.string("vehicle");
   sc.vehicle_file = resolve_vehicle_path(sc.vehicle, base);
-  if (!fs::exists(sc.vehicle_file)) top.fail("vehicle", "vehicle file '" + sc.vehicle_file + "' not found");
+  std::error_code ec;  // a name too long for the system is "not found", not an exception
+  if (!fs::exists(sc.vehicle_file, ec)) top.fail("vehicle", "vehicle file '" + sc.vehicle_file + "' not found");
   const VehicleParams vehicle = load_vehicle_file(sc.vehicle_file);
   sc.duration_s = top.number("duration_s", Q::kDuration_s, Range::positive());
   sc.output_rate_hz = top.has("output_rate_hz") ? top.number("output_rate_hz", Q::kRate_Hz, Range::positive()) : 50.0;

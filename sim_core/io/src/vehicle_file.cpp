@@ -73,7 +73,8 @@ VehicleParams load_vehicle_file(const std::string& path) {
     auto resolve = [&](const std::string& key) {
       const fs::path p(t.string(key));
       const fs::path full = p.is_absolute() ? p : (base / p).lexically_normal();
-      if (!fs::exists(full)) t.fail(key, "tire file '" + full.string() + "' not found");
+      std::error_code ec;  // a name too long for the system is "not found", not an exception
+      if (!fs::exists(full, ec)) t.fail(key, "tire file '" + full.string() + "' not found");
       return full.string();
     };
     v.main_tire_file = resolve("main");
