@@ -50,6 +50,21 @@ function(deckhand_add_fuzzer name)
   target_link_libraries(${exe} PRIVATE ${ARG_DEPS})
 endfunction()
 
+# The short libFuzzer run of the test suite: scripts/fuzz.sh, 10 s per target, in a clang
+# build folder of its own under this build (about 4 minutes to build the first time on 2
+# cores, then incremental; 8 x 10 s of fuzzing). Registered when clang++ is installed.
+# The CI-sized run is `scripts/fuzz.sh 60`, a long one `scripts/fuzz.sh 3600`.
+find_program(DECKHAND_CLANGXX clang++)
+include(CMakeDependentOption)
+cmake_dependent_option(DECKHAND_FUZZ_IN_SUITE "Short libFuzzer run (scripts/fuzz.sh 10) as a test" ON
+                       "DECKHAND_BUILD_TESTS;NOT DECKHAND_FUZZ;DECKHAND_CLANGXX" OFF)
+if(DECKHAND_FUZZ_IN_SUITE)
+  add_test(NAME fuzz.libfuzzer_short_run_finds_nothing
+           COMMAND ${CMAKE_COMMAND} -E env FUZZ_BUILD_DIR=${CMAKE_BINARY_DIR}/fuzz-clang
+                   bash ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh 10)
+  set_tests_properties(fuzz.libfuzzer_short_run_finds_nothing PROPERTIES TIMEOUT 1500 LABELS fuzz_run)
+endif()
+
 deckhand_add_fuzzer(fuzz_tir DEPS deckhand::tire_io deckhand::tire_model)
 deckhand_add_fuzzer(fuzz_tire_yaml DEPS deckhand::tire_io deckhand::tire_model)
 deckhand_add_fuzzer(fuzz_vehicle_yaml DEPS deckhand::sim_io)

@@ -24,6 +24,10 @@ using tire_model::TireData;
 using Member = double MagicFormulaCoefficients::*;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// Most rig points a fit takes: the central-difference Jacobian costs 2 x (free
+// coefficients) model evaluations per point and iteration, about 20 us per point at 30
+// coefficients: 2 s an iteration at this limit, hours at two million points.
+constexpr std::size_t kMaxRigPoints = 100000;
 // Loads within this relative difference are one rig load (load control scatter).
 constexpr double kLoadClusterTolerance = 0.01;
 // A parameter within this fraction of its bound range (or absolute, for a zero range) counts as at the bound.
@@ -694,6 +698,12 @@ std::vector<std::string> fittable_parameter_names() {
 
 FitReport fit_magic_formula(const RigData& data, const FitOptions& options) {
   if (data.points.empty()) throw std::invalid_argument(data.source + ": no rig points to fit");
+  if (data.points.size() > kMaxRigPoints) {
+    throw std::invalid_argument(data.source + ": " + std::to_string(data.points.size()) + " rig points, more than " +
+                                std::to_string(kMaxRigPoints) +
+                                " (each solver iteration evaluates the Magic Formula about 60 times per point: hours "
+                                "for millions); thin the data, e.g. every n-th point of each sweep");
+  }
   const MagicFormulaCoefficients& mf0 = options.start.mf;
   if (!(mf0.FNOMIN > 0.0) || !(mf0.UNLOADED_RADIUS > 0.0))
     throw std::invalid_argument("fit start: the Magic Formula needs FNOMIN > 0 and UNLOADED_RADIUS > 0");

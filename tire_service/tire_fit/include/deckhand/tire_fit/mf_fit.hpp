@@ -119,9 +119,10 @@ struct FitReport {
 // Names accepted in FitOptions::free_parameters.
 std::vector<std::string> fittable_parameter_names();
 
-// Fits; throws std::invalid_argument for unusable data or options (no points, a start without
-// FNOMIN, an unknown parameter name, fewer points than parameters). A fit that ran but must
-// not be trusted returns with FitReport::problems filled (callers must check usable()).
+// Fits; throws std::invalid_argument for unusable data or options (no points, more than
+// 100000 points, a start without FNOMIN, an unknown parameter name, fewer points than
+// parameters). A fit that ran but must not be trusted returns with FitReport::problems
+// filled (callers must check usable()).
 FitReport fit_magic_formula(const RigData& data, const FitOptions& options);
 
 // Text report: summary, a table (parameter, value, std error, start, unit), the channel RMS,
