@@ -176,12 +176,15 @@ TEST_F(BadInput, NanNegativeAndZeroOptionsAreRefusedNamingTheOption) {
       {"synth " + scen + " --noise probe_fy_N=-5 --out s.csv", "noise"},
       {"compare " + meas + " --rtol nan", "--rtol"},
       {"compare " + meas + " --threads 0", "--threads"},
+      {"compare " + meas + " -q --effects +sensor_bias --effect-channel sensor_bias=nosuch_N", "nosuch_N"},
+      {"run " + scen + " --effect-param castor_friction.torque_Nm=nan", "--effect-param"},
   };
   for (const auto& [args, option] : cases) {
     const Result r = run(args);
     EXPECT_NE(r.rc, 0) << args;
     EXPECT_TRUE(contains(r.err, option)) << args << "\n" << r.err;
     EXPECT_FALSE(contains(r.out, "nan")) << args << "\n" << r.out;
+    EXPECT_FALSE(contains(r.err, "internal error")) << args << "\n" << r.err;
   }
   EXPECT_FALSE(fs::exists(path("s.csv")));
 }

@@ -1,5 +1,6 @@
 #include "deckhand/sim_core/batch/batch_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -119,7 +120,16 @@ PreparedRun prepare_run(const Scenario& sc, const RunOptions& opt, const Vehicle
   for (const auto& [e, params] : sc.effect_parameters) {
     for (const auto& [name, value] : params) p.effects->set_parameter(e, name, value);
   }
-  for (const auto& [e, ch] : sc.effect_channels) p.effects->set_channel(e, ch);
+  const std::vector<std::string> outputs = output_channel_names(sc.inputs.drive);
+  for (const auto& [e, ch] : sc.effect_channels) {
+    if (std::find(outputs.begin(), outputs.end(), ch) == outputs.end()) {
+      std::string known;
+      for (std::size_t i = 1; i < outputs.size(); ++i) known += (i > 1 ? ", " : "") + outputs[i];
+      throw std::invalid_argument("effect_channels: " + e + " acts on '" + ch +
+                                  "', which is not an output channel of this run (known: " + known + ")");
+    }
+    p.effects->set_channel(e, ch);
+  }
   p.effects->apply_switches(opt.effects);
   for (const auto& [e, name, value] : opt.effect_parameters) p.effects->set_parameter(e, name, value);
   p.config.transient = opt.transient.value_or(sc.transient);

@@ -263,7 +263,12 @@ ModelRun SimRunner::run(const Measurement& m, const ModelSetup& setup) const {
       if (is_measurement_effect(e)) es.set_parameter(e, p, val);
     }
     for (const auto& [e, ch] : setup.effect_channels) {
-      if (is_measurement_effect(e)) es.set_channel(e, ch);
+      if (!is_measurement_effect(e)) continue;
+      if (!table.has(ch)) {
+        throw std::invalid_argument("effect channel: " + e + " acts on '" + ch +
+                                    "', which is not an output column of the model (e.g. probe_fy_N, heading_deg)");
+      }
+      es.set_channel(e, ch);
     }
     es.transform_outputs(table);
   }
