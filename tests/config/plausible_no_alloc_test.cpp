@@ -13,6 +13,12 @@ namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
 
+// new and delete are replaced together (malloc/free): g++ cannot see that when it inlines
+// gtest's `new TestClass` and warns about a mismatch (with sanitizers on).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
+
 void* operator new(std::size_t n) {
   ++g_allocations;
   if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
