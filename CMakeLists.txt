@@ -33,6 +33,11 @@ if(DECKHAND_FUZZ)
   list(REMOVE_ITEM DECKHAND_WARNINGS -Werror)
 endif()
 if(NOT DECKHAND_SANITIZE STREQUAL "")
+  # g++ reports false 'maybe uninitialized' inside libstdc++ (std::regex) once sanitizers
+  # change its inlining; the normal build keeps the warning.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    list(APPEND DECKHAND_WARNINGS -Wno-maybe-uninitialized)
+  endif()
   add_compile_options(-fsanitize=${DECKHAND_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=${DECKHAND_SANITIZE})
 endif()

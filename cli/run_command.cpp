@@ -92,7 +92,8 @@ int run(const RunArgs& a) {
     if (dot == std::string::npos || eq == std::string::npos || eq < dot) {
       throw std::invalid_argument("--effect-param expects effect.parameter=value, got '" + s + "'");
     }
-    opt.effect_parameters.emplace_back(s.substr(0, dot), s.substr(dot + 1, eq - dot - 1), parse_option_number(s.substr(eq + 1), "--effect-param"));
+    opt.effect_parameters.emplace_back(s.substr(0, dot), s.substr(dot + 1, eq - dot - 1),
+                                       parse_option_number(s.substr(eq + 1), "--effect-param"));
   }
   opt.integrator.rtol = a.rtol;
   opt.integrator.atol = a.atol;
