@@ -27,3 +27,5 @@ deckhand_add_executable(dds_pingpong SOURCES dds_pingpong.cpp DEPS deckhand::dds
 deckhand_add_executable(tire_service_capacity SOURCES tire_service_capacity.cpp
   DEPS deckhand::dds deckhand::launch deckhand::realtime CLI11::CLI11)
 target_compile_definitions(tire_service_capacity PRIVATE DECKHAND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+deckhand_add_benchmark(reader_bench SOURCES reader_bench.cpp
+  DEPS deckhand::workbench deckhand::tire_fit deckhand::tire_io)

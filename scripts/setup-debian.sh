@@ -26,6 +26,8 @@ PACKAGES=(
   iproute2 nftables
   # DDS Security: scripts/make-test-pki.sh makes the test CA, certificates and signed documents
   openssl
+  # fuzzing the input readers (scripts/fuzz.sh): clang with libFuzzer and the sanitizer runtimes
+  clang libclang-rt-14-dev
 )
 # The independent MCAP check (tests/recorder/js) reads recordings with the npm package @mcap/core
 # under Node.js: Debian's nodejs and npm, unless a Node.js (with its own npm) is installed already.

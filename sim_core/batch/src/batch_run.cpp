@@ -1,7 +1,12 @@
 #include "deckhand/sim_core/batch/batch_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "deckhand/config/plausible.hpp"
 
 #include "deckhand/sim_core/effects/effect_registry.hpp"
 #include "deckhand/sim_core/batch/frame_session.hpp"
@@ -15,6 +20,25 @@ namespace {
 
 // A flip counts once cos(castor) has gone from above +h to below -h (or back).
 constexpr double kCastorFlipHysteresis = 0.2;
+
+// Largest output table a run may ask for: 32 doubles a row, about 1.3 GB.
+constexpr double kMaxOutputRows = 5e6;
+
+// Duration and output rate (scenario or options) plausible, and their table affordable.
+void check_run_size(double duration_s, double rate_hz) {
+  if (const auto bad = config::check(config::Quantity::kDuration_s, duration_s)) {
+    throw std::invalid_argument("run duration_s: " + config::describe(*bad));
+  }
+  if (const auto bad = config::check(config::Quantity::kRate_Hz, rate_hz)) {
+    throw std::invalid_argument("run output_rate_hz: " + config::describe(*bad));
+  }
+  if (duration_s * rate_hz > kMaxOutputRows) {
+    std::ostringstream os;
+    os << "run duration_s x output_rate_hz = " << duration_s << " s x " << rate_hz << " Hz = " << duration_s * rate_hz
+       << " output rows, more than " << kMaxOutputRows << " (about 1.3 GB): lower the output rate or split the run";
+    throw std::invalid_argument(os.str());
+  }
+}
 
 }  // namespace
 
@@ -98,7 +122,16 @@ PreparedRun prepare_run(const Scenario& sc, const RunOptions& opt, const Vehicle
   for (const auto& [e, params] : sc.effect_parameters) {
     for (const auto& [name, value] : params) p.effects->set_parameter(e, name, value);
   }
-  for (const auto& [e, ch] : sc.effect_channels) p.effects->set_channel(e, ch);
+  const std::vector<std::string> outputs = output_channel_names(sc.inputs.drive);
+  for (const auto& [e, ch] : sc.effect_channels) {
+    if (std::find(outputs.begin(), outputs.end(), ch) == outputs.end()) {
+      std::string known;
+      for (std::size_t i = 1; i < outputs.size(); ++i) known += (i > 1 ? ", " : "") + outputs[i];
+      throw std::invalid_argument("effect_channels: " + e + " acts on '" + ch +
+                                  "', which is not an output channel of this run (known: " + known + ")");
+    }
+    p.effects->set_channel(e, ch);
+  }
   p.effects->apply_switches(opt.effects);
   for (const auto& [e, name, value] : opt.effect_parameters) p.effects->set_parameter(e, name, value);
   p.config.transient = opt.transient.value_or(sc.transient);
@@ -169,6 +202,7 @@ RunResult run_with_tires(const Scenario& sc, const PreparedRun& p, const TireSet
   const HelicopterModel model(p.vehicle, p.config, tires, sc.inputs, sc.castor_locked, p.effects.get());
   const double duration = opt.duration_s.value_or(sc.duration_s);
   const double rate = opt.output_rate_hz.value_or(sc.output_rate_hz);
+  check_run_size(duration, rate);
   RunResult r;
   r.table = OutputTable(output_channel_names(sc.inputs.drive));
   r.table.reserve(static_cast<std::size_t>(duration * rate) + 2);

@@ -1,10 +1,12 @@
 #include "deckhand/tire_io/tir_reader.hpp"
 
 #include <cctype>
-#include <cstdlib>
+#include <cmath>
 #include <fstream>
 #include <sstream>
+#include <unordered_map>
 
+#include "deckhand/config/decimal.hpp"
 #include "deckhand/tire_io/tire_file_error.hpp"
 
 namespace deckhand::tire_io {
@@ -34,11 +36,15 @@ bool is_key(std::string_view k) {
   return true;
 }
 
+std::string upper(std::string_view s) {
+  std::string u(s);
+  for (char& c : u) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return u;
+}
+
+// A decimal number (config/decimal.hpp): no 'nan', 'inf', hex or trailing text.
 bool parse_double(const std::string& s, double& out) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  out = std::strtod(s.c_str(), &end);
-  return end == s.c_str() + s.size();
+  return config::parse_decimal(s, out) == config::DecimalStatus::kOk;
 }
 
 // A table row: whitespace-separated numbers only.
@@ -70,6 +76,9 @@ TirFile TirFile::parse(const std::string& text, const std::string& file_name) {
   std::istringstream in(text);
   std::string raw;
   int line_no = 0;
+  // Upper-cased names -> first line, for the duplicate checks (linear in the file length).
+  std::unordered_map<std::string, int> section_lines;
+  std::unordered_map<std::string, int> key_lines;  // of the current section
   while (std::getline(in, raw)) {
     ++line_no;
     if (!raw.empty() && raw.back() == '\r') raw.pop_back();
@@ -82,11 +91,10 @@ TirFile TirFile::parse(const std::string& text, const std::string& file_name) {
         throw TireFileError(file_name, line_no, "", "malformed section header '" + line + "'");
       const std::string name = trim(line.substr(1, close - 1));
       if (!is_key(name)) throw TireFileError(file_name, line_no, "", "malformed section name '" + name + "'");
-      for (const auto& s : f.sections_) {
-        if (iequals(s.name, name))
-          throw TireFileError(file_name, line_no, name,
-                              "duplicate section (first at line " + std::to_string(s.line) + ")");
-      }
+      const auto [it, fresh] = section_lines.emplace(upper(name), line_no);
+      if (!fresh)
+        throw TireFileError(file_name, line_no, name, "duplicate section (first at line " + std::to_string(it->second) + ")");
+      key_lines.clear();
       f.sections_.push_back(TirSection{name, line_no, {}, {}});
       continue;
     }
@@ -121,11 +129,10 @@ TirFile TirFile::parse(const std::string& text, const std::string& file_name) {
         throw TireFileError(file_name, line_no, key, "malformed value '" + e.value + "'");
     }
     TirSection& sec = f.sections_.back();
-    for (const auto& other : sec.entries) {
-      if (iequals(other.key, key))
-        throw TireFileError(file_name, line_no, key,
-                            "duplicate key in [" + sec.name + "] (first at line " + std::to_string(other.line) + ")");
-    }
+    const auto [it, fresh] = key_lines.emplace(upper(key), line_no);
+    if (!fresh)
+      throw TireFileError(file_name, line_no, key,
+                          "duplicate key in [" + sec.name + "] (first at line " + std::to_string(it->second) + ")");
     sec.entries.push_back(std::move(e));
   }
   return f;
@@ -158,7 +165,10 @@ const TirEntry* TirFile::find_any(std::string_view key) const {
 
 double TirFile::number(const TirEntry& entry) const {
   double v = 0.0;
-  if (entry.quoted || !parse_double(entry.value, v))
+  const config::DecimalStatus st = entry.quoted ? config::DecimalStatus::kNotANumber : config::parse_decimal(entry.value, v);
+  if (st == config::DecimalStatus::kOutOfRange)
+    throw TireFileError(file_name_, entry.line, entry.key, "'" + entry.value + "' is beyond the range of a double");
+  if (st != config::DecimalStatus::kOk)
     throw TireFileError(file_name_, entry.line, entry.key, "expected a number, got '" + entry.value + "'");
   return v;
 }
