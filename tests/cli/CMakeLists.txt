@@ -15,6 +15,7 @@ add_test(NAME cli.mcap_info_and_recover_on_an_unclosed_recording
 # naming the place, nothing written).
 deckhand_add_test(cli_bad_input_test
   SOURCES bad_input_test.cpp
+  DEPS deckhand::dds
   LABELS cli
 )
 target_compile_definitions(cli_bad_input_test PRIVATE DECKHAND_EXE="$<TARGET_FILE:deckhand>")

@@ -5,6 +5,8 @@
 // or the option) and that nothing was written.
 #include <gtest/gtest.h>
 
+#include "deckhand/dds/shm_files.hpp"
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -312,6 +314,33 @@ TEST_F(BadInput, FailedCommandsLeaveExistingOutputsAndTheFolderUntouched) {
   EXPECT_TRUE(fs::exists(path("keep.yaml")));
   EXPECT_TRUE(fs::exists(path("keep.svg")));
   for (const auto& f : files()) EXPECT_FALSE(contains(f, "partial")) << f;
+}
+
+// `deckhand control` (SimControl from the shell): malformed commands are refused before any
+// DDS traffic; a command nobody reads exits 1 saying so instead of claiming it was sent.
+TEST_F(BadInput, ControlCommandsThatCannotBeSentAreRefusedNamingWhy) {
+  Result r = run("control set deck_mu");
+  EXPECT_NE(r.rc, 0);
+  EXPECT_TRUE(contains(r.err, "value")) << r.err;
+  r = run("control set deck_mu nan");
+  EXPECT_NE(r.rc, 0);
+  EXPECT_TRUE(contains(r.err, "value")) << r.err;
+  r = run("control start now");
+  EXPECT_NE(r.rc, 0);
+  EXPECT_TRUE(contains(r.err, "takes no name")) << r.err;
+  r = run("control list");
+  EXPECT_EQ(r.rc, 0) << r.err;
+  for (const char* name : {"deck_mu", "ship_motion_scale", "tire_service_failure", "rsd_axis_x_stuck",
+                           "sensor_castor_frozen", "sensor_probe_bias", "clear_all"}) {
+    EXPECT_TRUE(contains(r.out, name)) << name << " missing from:\n" << r.out;
+  }
+  // Domain 99 of this test: no core there.
+  ::setenv("DECKHAND_DOMAIN_ID", "99", 1);
+  r = run("control start --timeout 0.5");
+  ::unsetenv("DECKHAND_DOMAIN_ID");
+  deckhand::dds::remove_domain_shm_files(99);
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_TRUE(contains(r.err, "no sim_core reads SimControl")) << r.err;
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 deckhand_add_test(realtime_test
   SOURCES
     frame_clock_test.cpp
+    spsc_queue_test.cpp
     log_histogram_test.cpp
     frame_statistics_test.cpp
     realtime_setup_test.cpp

@@ -11,6 +11,7 @@ deckhand_add_test(sim_core_test
     effect_parameters_test.cpp
     frame_coupling_test.cpp
     tire_sides_test.cpp
+    frame_conditions_test.cpp
   DEPS deckhand::sim_core deckhand::tire_io deckhand::tire_model
   LABELS sim_core
 )

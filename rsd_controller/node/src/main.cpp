@@ -7,7 +7,8 @@
 // Modes:
 //   scripted  the scenario's claw manoeuvre (straighten, traverse, hold) in closed loop
 //             (rsd_control/scripted_controller.hpp): one command per RsdState, stamped with its
-//             step (the core in lockstep waits for exactly that answer).
+//             step (the core in lockstep waits for exactly that answer). A SimControl
+//             LOAD_SCENARIO (resolved as sim_core resolves it) switches to that scenario's manoeuvre.
 //   operator  keyboard (arrows/WASD = step the velocity, space = stop and hold, q = quit; a
 //             terminal in raw mode) or stdin lines ("vx vy", "hold", "quit") with --stdin;
 //             commands at 50 Hz with dead-man (rsd_control/operator_controller.hpp).
@@ -20,6 +21,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <filesystem>
 #include <iostream>
 #include <mutex>
 #include <thread>
@@ -66,12 +68,15 @@ void fill_command(deckhand::msg::RsdCommand& c, std::uint32_t vid, const deckhan
 int main(int argc, char** argv) {
   using namespace deckhand;
   CLI::App app{"Deckhand rsd_controller: the ASIST RSD control process (docs/dds_contract.md)"};
-  std::string scenario_path, mode = "scripted", params_path, profile = "deckhand_local";
+  std::string scenario_path, scenario_dir, mode = "scripted", params_path, profile = "deckhand_local";
   std::uint32_t vid = 1;
   bool lockstep = false, quiet = false, use_stdin = false;
   app.add_option("scenario", scenario_path, "Scenario file (its claw trajectory is the scripted manoeuvre)")
       ->required()
       ->check(CLI::ExistingFile);
+  app.add_option("--scenario-dir", scenario_dir,
+                 "Where SimControl LOAD_SCENARIO names resolve (default: the scenario's folder)")
+      ->check(CLI::ExistingDirectory);
   app.add_option("--mode", mode, "scripted | operator")->check(CLI::IsMember({"scripted", "operator"}));
   app.add_option("--params", params_path, "Controller parameter file (default data/controllers/rsd_<mode>.yaml)");
   app.add_option("--vehicle-id", vid, "Vehicle id (the DDS key)");
@@ -105,29 +110,63 @@ int main(int argc, char** argv) {
     std::uint64_t sent = 0, rejected = 0;
 
     if (mode == "scripted") {
-      if (sc.inputs.drive != sim_core::DriveMode::kClaw || sc.inputs.claw_x_m.empty()) {
-        throw std::invalid_argument(scenario_path + ": scripted mode needs a claw trajectory (drive: mode: claw)");
-      }
-      rsd_control::ScriptedController ctl(rsd_control::load_scripted_params(params_path), vehicle.rsd, sc.inputs.claw_x_m,
-                                          sc.inputs.claw_y_m);
+      const rsd_control::ScriptedParams scripted = rsd_control::load_scripted_params(params_path);
+      // The manoeuvre of a scenario file (the one given, or one loaded by SimControl LOAD_SCENARIO).
+      auto make_controller = [&](const sim_core::Scenario& s, const std::string& path) {
+        if (s.inputs.drive != sim_core::DriveMode::kClaw || s.inputs.claw_x_m.empty()) {
+          throw std::invalid_argument(path + ": scripted mode needs a claw trajectory (drive: mode: claw)");
+        }
+        const sim_core::VehicleParams v = sim_core::load_vehicle_file(s.vehicle_file);
+        return std::make_unique<rsd_control::ScriptedController>(scripted, v.rsd, s.inputs.claw_x_m, s.inputs.claw_y_m);
+      };
+      std::mutex ctl_m;  // the controller is replaced by a LOAD_SCENARIO on the SimControl thread
+      std::unique_ptr<rsd_control::ScriptedController> ctl = make_controller(sc, scenario_path);
+      if (scenario_dir.empty()) scenario_dir = std::filesystem::absolute(scenario_path).parent_path().string();
+      const auto g_ctl = translate::add_sim_control_topic(guard);
+      dds::Reader<msg::SimControl> ctl_reader(participant);
+      dds::CallbackReaderThread<msg::SimControl> ctl_in(
+          ctl_reader,
+          [&](const msg::SimControl& c, const eprosima::fastdds::dds::SampleInfo&) {
+            if (c.vehicle_id() != vid || c.command() != msg::SimCommand::LOAD_SCENARIO) return;
+            {
+              std::lock_guard<std::mutex> lk(ctl_m);  // the guard is shared with the RsdState thread
+              if (!translate::check_sim_control(guard, g_ctl, c).accepted()) return;
+            }
+            const std::string name(c.argument().c_str(), c.argument().size());
+            try {
+              const std::string path = sim_core::resolve_scenario_in(scenario_dir, name);
+              const sim_core::Scenario next = sim_core::load_scenario_file(path);
+              std::unique_ptr<rsd_control::ScriptedController> fresh = make_controller(next, path);
+              const std::size_t legs = fresh->legs().size();
+              {
+                std::lock_guard<std::mutex> lk(ctl_m);
+                ctl.swap(fresh);
+              }
+              spdlog::info("rsd_controller: scripted manoeuvre of {} ({} legs)", next.name, legs);
+            } catch (const std::exception& e) {
+              spdlog::error("rsd_controller: LOAD_SCENARIO '{}' refused, keeping the manoeuvre: {}", name, e.what());
+            }
+          },
+          dds::ThreadOptions{"rsd-simcontrol", 0});
       msg::RsdCommand cmd;
       dds::CallbackReaderThread<msg::RsdState> in(
           *reader,
           [&](const msg::RsdState& s, const eprosima::fastdds::dds::SampleInfo&) {
             if (s.vehicle_id() != vid) return;
+            std::lock_guard<std::mutex> ctl_lk(ctl_m);
             if (s.stamp().step() == 0) guard.reset_stamps();  // a (re)started run
             if (!translate::check_rsd_state(guard, g_state, s).accepted()) {
               ++rejected;
               return;
             }
-            if (s.stamp().step() == 0) ctl.reset();
+            if (s.stamp().step() == 0) ctl->reset();
             rsd_control::CarriageMeasurement meas;
             meas.t_s = s.stamp().sim_time_s();
             meas.p_DK_D = {s.carriage_x_m(), s.carriage_y_m()};
             meas.v_DK_D = {s.carriage_vx_mps(), s.carriage_vy_mps()};
             meas.has_probe_force = true;  // RsdState drive_f*: the claw's force on the helicopter, deck axes
             meas.f_probe_D = {s.drive_fx_N(), s.drive_fy_N()};
-            const rsd_control::RsdOutput out = ctl.step(meas);
+            const rsd_control::RsdOutput out = ctl->step(meas);
             fill_command(cmd, vid, s.stamp(), out.v_cmd_D.x, out.v_cmd_D.y, out.hold);
             writer->write(cmd);
             std::lock_guard<std::mutex> lk(m);
@@ -136,7 +175,7 @@ int main(int argc, char** argv) {
             ++sent;
           },
           dds::ThreadOptions{"rsd-scripted", 0});
-      spdlog::info("rsd_controller: scripted, {} legs of {}", ctl.legs().size(), sc.name);
+      spdlog::info("rsd_controller: scripted, {} legs of {}", ctl->legs().size(), sc.name);
       auto next = std::chrono::steady_clock::now();
       while (!g_stop.load()) {
         std::this_thread::sleep_for(std::chrono::milliseconds(50));

@@ -147,9 +147,6 @@ PreparedRun prepare_run(const Scenario& sc, const RunOptions& opt) {
                      tire_io::load_tire_data(vehicle.tail_tire_file));
 }
 
-namespace {
-
-// Frames per output interval: the output times must fall on frame boundaries.
 long frames_per_output(double frame_hz, double output_rate_hz) {
   const double ratio = frame_hz / output_rate_hz;
   const long n = std::lround(ratio);
@@ -160,8 +157,6 @@ long frames_per_output(double frame_hz, double output_rate_hz) {
   }
   return n;
 }
-
-}  // namespace
 
 RunInfo make_run_info(const Scenario& sc, const PreparedRun& p, const RunOptions& opt) {
   RunInfo info;

@@ -75,6 +75,11 @@ void FrameSession::set_deck_motion(const DeckOverride& deck) {
   frame_.linearised_at = model_->wheel_kinematics(t_s(), x_.data(), &frame_);
 }
 
+void FrameSession::set_conditions(const ConditionOverride& conditions) {
+  frame_.conditions = conditions;
+  frame_.linearised_at = model_->wheel_kinematics(t_s(), x_.data(), &frame_);
+}
+
 tire_model::VehicleTires FrameSession::make_tire_side(bool with_sensitivity) const {
   return tire_model::VehicleTires({model_->wheel_tire(kLeft), model_->wheel_tire(kRight), model_->wheel_tire(kTail)},
                                   model_->config().tire, with_sensitivity);  // = make_tire_side(prepared, tires)

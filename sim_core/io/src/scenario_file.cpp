@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <sstream>
+#include <stdexcept>
 
 #include "deckhand/sim_core/io/csv_table.hpp"
 #include "deckhand/sim_core/io/sim_file_error.hpp"
@@ -268,6 +269,23 @@ Scenario load_scenario_file(const std::string& path) {
   }
   top.finish();
   return sc;
+}
+
+std::string resolve_scenario_in(const std::string& dir, const std::string& name) {
+  namespace fs = std::filesystem;
+  const fs::path rel(name);
+  if (name.empty()) throw std::invalid_argument("scenario name is empty");
+  if (rel.is_absolute()) throw std::invalid_argument("scenario '" + name + "': an absolute path is not accepted");
+  for (const fs::path& part : rel) {
+    if (part == "..") throw std::invalid_argument("scenario '" + name + "': '..' is not accepted");
+  }
+  if (rel.extension() != ".yaml") throw std::invalid_argument("scenario '" + name + "': not a .yaml file");
+  const fs::path full = fs::path(dir) / rel;
+  std::error_code ec;
+  if (!fs::is_regular_file(full, ec)) {
+    throw std::invalid_argument("scenario '" + name + "': no such file in " + dir);
+  }
+  return full.string();
 }
 
 }  // namespace deckhand::sim_core

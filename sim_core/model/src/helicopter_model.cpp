@@ -131,6 +131,15 @@ void HelicopterModel::kinematics(double t_s, const double* x, const FrameInputs*
     o.input.deck_pitch_rad = frame->deck.pitch_rad;
     o.input.deck_accel_z_mps2 = frame->deck.accel_z_mps2;
   }
+  if (frame != nullptr) {
+    const ConditionOverride& c = frame->conditions;
+    if (c.deck_mu_set) o.input.mu = c.deck_mu;
+    o.input.deck_roll_rad *= c.deck_motion_scale;
+    o.input.deck_pitch_rad *= c.deck_motion_scale;
+    o.input.deck_accel_x_mps2 *= c.deck_motion_scale;
+    o.input.deck_accel_y_mps2 *= c.deck_motion_scale;
+    o.input.deck_accel_z_mps2 *= c.deck_motion_scale;
+  }
   const InputSample& in = o.input;
 
   const double psi = x[kHeading];
@@ -349,9 +358,10 @@ bool HelicopterModel::evaluate(double t_s, const double* x, const FrameInputs* f
                                        std::clamp(in.rsd_cmd_D.y, -rsd.speed_limit_mps, rsd.speed_limit_mps)};
     const std::array<double, 2> vel = {x[kCarriageVx], x[kCarriageVy]};
     const std::array<double, 2> reaction = {-f_probe_D.x, -f_probe_D.y};
-    const bool braked = frame != nullptr && frame->rsd.active && frame->rsd.hold;
+    const bool held = frame != nullptr && frame->rsd.active && frame->rsd.hold;
     for (int a = 0; a < 2; ++a) {
-      // Driving: the velocity loop with its force limit; held: the brake.
+      // Driving: the velocity loop with its force limit; held (or the axis stuck): the brake.
+      const bool braked = held || (frame != nullptr && frame->conditions.rsd_axis_stuck[static_cast<std::size_t>(a)]);
       const double drive =
           braked ? -rsd.brake_force_limit_N *
                       smooth_clamp_unit(rsd.brake_damping_Ns_per_m * vel[a] / rsd.brake_force_limit_N)

@@ -4,9 +4,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 #include <thread>
 
+#include "deckhand/dds/callback_reader_thread.hpp"
 #include "deckhand/dds/participant.hpp"
 #include "deckhand/dds/publish_thread.hpp"
 #include "deckhand/dds/reader.hpp"
@@ -18,8 +20,11 @@
 #include "deckhand/realtime/log_histogram.hpp"
 #include "deckhand/realtime/monotonic_clock.hpp"
 #include "deckhand/realtime/realtime_setup.hpp"
+#include "deckhand/realtime/spsc_queue.hpp"
 #include "deckhand/sim_core/io/result_writer.hpp"
 #include "deckhand/sim_core/io/scenario_file.hpp"
+#include "deckhand/sim_core/node/run_loader.hpp"
+#include "deckhand/sim_core/node/sim_commands.hpp"
 #include "deckhand/sim_core/node/state_translate.hpp"
 #include "deckhand/translate/message_guards.hpp"
 #include "deckhand/translate/wheel_translate.hpp"
@@ -31,17 +36,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-long frames_per_output(double frame_hz, double output_rate_hz) {
-  const double ratio = frame_hz / output_rate_hz;
-  const long n = std::lround(ratio);
-  if (n < 1 || std::abs(ratio - static_cast<double>(n)) > 1e-9 * ratio) {
-    throw std::invalid_argument("sim_core: the frame rate " + std::to_string(frame_hz) +
-                                " Hz is not a whole multiple of the output rate " + std::to_string(output_rate_hz) +
-                                " Hz");
-  }
-  return n;
-}
-
 // What the status thread and Health read of the frame thread's progress (relaxed atomics).
 struct Progress {
   std::atomic<std::uint64_t> step{0};
@@ -50,17 +44,18 @@ struct Progress {
   std::atomic<std::uint64_t> rejected{0};
   std::atomic<std::uint32_t> degraded_flags{0};
   std::atomic<bool> paused{false};
+  std::atomic<std::uint64_t> commands_refused{0};
+  std::atomic<const char*> last_refusal{nullptr};  // a static text (sim_commands.hpp)
 };
 
 }  // namespace
 
 struct CoreNode::Impl {
   CoreNodeOptions o;
-  Scenario scenario;
-  std::unique_ptr<FrameSession> session;
-  std::unique_ptr<tire_model::VehicleTires> fallback;
-  long out_every = 1;
-  OutputTable table;
+  std::unique_ptr<LoadedRun> run;      // the scenario being run (LOAD_SCENARIO swaps it)
+  std::unique_ptr<RunLoader> loader;   // LOAD_SCENARIO off the frame thread
+  RunConditions conditions;            // what SET_PARAMETER / INJECT_FAULT have set
+  bool start_after_load = false;       // a START came while a LOAD_SCENARIO was loading
 
   std::unique_ptr<dds::Participant> participant;
   std::unique_ptr<dds::Writer<msg::VehicleState>> vs_writer;
@@ -75,7 +70,9 @@ struct CoreNode::Impl {
   std::unique_ptr<dds::PublishThread<msg::Health>> health_pub;
   std::unique_ptr<dds::ReaderThread<msg::TireForces>> tf_in;
   std::unique_ptr<dds::ReaderThread<msg::RsdCommand>> cmd_in;
-  std::unique_ptr<dds::ReaderThread<msg::SimControl>> ctl_in;
+  // SimControl commands are queued, never merged: every START, SET_PARAMETER, ... counts.
+  realtime::SpscQueue<msg::SimControl, 64> ctl_queue;
+  std::unique_ptr<dds::CallbackReaderThread<msg::SimControl>> ctl_in;
   std::unique_ptr<dds::ReaderThread<msg::ShipMotion>> ship_in;
 
   realtime::InputGuard guard;
@@ -86,22 +83,65 @@ struct CoreNode::Impl {
   msg::VehicleState vs;
   msg::RsdState rs;
   msg::Health health;
+  msg::SimControl ctl;
   tire_model::VehicleTires::States tire_states{};
   WheelAnswers answers{};
-  std::vector<double> row;
+
+  // SimControl SET_PARAMETER / INJECT_FAULT / LOAD_SCENARIO (frame thread).
+  void sim_command(const msg::SimControl& c, bool& paused);
+  void refuse(const char* why) {
+    progress.commands_refused.fetch_add(1, std::memory_order_relaxed);
+    progress.last_refusal.store(why, std::memory_order_relaxed);
+  }
 };
+
+void CoreNode::Impl::sim_command(const msg::SimControl& c, bool& paused) {
+  FrameSession& session = *run->session;
+  const std::string_view arg(c.argument().c_str(), c.argument().size());
+  const char* why = nullptr;
+  switch (c.command()) {
+    // Commands act in the order sent: a START or PAUSE after a LOAD_SCENARIO that is still
+    // loading applies to the loaded run.
+    case msg::SimCommand::START:
+      if (loader->busy()) {
+        start_after_load = true;
+      } else {
+        paused = false;
+      }
+      break;
+    case msg::SimCommand::PAUSE:
+      paused = true;
+      start_after_load = false;
+      break;
+    case msg::SimCommand::RESET:
+      session.reset();
+      tire_states = {};
+      guard.reset_stamps();
+      break;
+    case msg::SimCommand::SET_PARAMETER:
+      why = apply_parameter(arg, c.value(), conditions);
+      if (why == nullptr) session.set_conditions(conditions.model);
+      break;
+    case msg::SimCommand::INJECT_FAULT:
+      why = apply_fault(arg, c.value(), session.state()[kCastor], conditions);
+      if (why == nullptr) session.set_conditions(conditions.model);
+      break;
+    case msg::SimCommand::LOAD_SCENARIO:
+      if (!loader->request(arg)) why = "LOAD_SCENARIO: 8 loads queued already, or the name is too long";
+      break;
+    default: why = "SimControl: unknown command"; break;
+  }
+  if (why != nullptr) refuse(why);
+}
 
 CoreNode::CoreNode(const CoreNodeOptions& options) : impl_(std::make_unique<Impl>()) {
   Impl& im = *impl_;
   im.o = options;
-  im.scenario = load_scenario_file(options.scenario);
-  im.session = std::make_unique<FrameSession>(im.scenario, options.session);
-  im.fallback = std::make_unique<tire_model::VehicleTires>(im.session->make_tire_side());
-  const double rate = options.session.run.output_rate_hz.value_or(im.scenario.output_rate_hz);
-  im.out_every = frames_per_output(options.session.run.frame_hz, rate);
-  im.table = OutputTable(im.session->channel_names());
-  im.table.reserve(static_cast<std::size_t>(im.session->final_step() / static_cast<std::uint64_t>(im.out_every)) + 2);
-  im.row.reserve(im.session->channel_names().size());
+  im.run = load_run(options.scenario, options.session);
+  const std::string dir = options.scenario_dir.empty()
+                              ? std::filesystem::absolute(options.scenario).parent_path().string()
+                              : options.scenario_dir;
+  im.loader = std::make_unique<RunLoader>(dir, options.session);
 
   im.g_tire = translate::add_tire_forces_topic(im.guard);
   im.g_cmd = translate::add_rsd_command_topic(im.guard);
@@ -134,7 +174,12 @@ CoreNode::CoreNode(const CoreNodeOptions& options) : impl_(std::make_unique<Impl
                                                                     dds::ThreadOptions{"core-pub-h", 0});
   im.tf_in = std::make_unique<dds::ReaderThread<msg::TireForces>>(*im.tf_reader, ids, dds::ThreadOptions{"core-in-tf", 0});
   im.cmd_in = std::make_unique<dds::ReaderThread<msg::RsdCommand>>(*im.cmd_reader, ids, dds::ThreadOptions{"core-in-cmd", 0});
-  im.ctl_in = std::make_unique<dds::ReaderThread<msg::SimControl>>(*im.ctl_reader, ids, dds::ThreadOptions{"core-in-ctl", 0});
+  im.ctl_in = std::make_unique<dds::CallbackReaderThread<msg::SimControl>>(
+      *im.ctl_reader,
+      [&im, vid = options.vehicle_id](const msg::SimControl& c, const eprosima::fastdds::dds::SampleInfo&) {
+        if (c.vehicle_id() == vid) im.ctl_queue.push(c);
+      },
+      dds::ThreadOptions{"core-in-ctl", 0});
   im.ship_in = std::make_unique<dds::ReaderThread<msg::ShipMotion>>(*im.ship_reader, std::vector<std::uint32_t>{0},
                                                                     dds::ThreadOptions{"core-in-ship", 0});
   im.health.process("sim_core");
@@ -155,7 +200,6 @@ CoreNode::~CoreNode() {
 CoreRunSummary CoreNode::run(const std::atomic<bool>& stop) {
   Impl& im = *impl_;
   const CoreNodeOptions& o = im.o;
-  FrameSession& session = *im.session;
   CoreRunSummary sum;
   const bool lockstep = o.mode == TimingMode::kLockstep;
   const bool external = o.session.external_rsd_command;
@@ -225,6 +269,9 @@ CoreRunSummary CoreNode::run(const std::atomic<bool>& stop) {
                      im.progress.step.load(), im.progress.tire_misses.load(), im.progress.rejected.load(),
                      flags ? fmt::format(", DEGRADED (flags {})", flags) : std::string(),
                      im.progress.paused.load() ? ", paused" : "");
+        if (const char* why = im.progress.last_refusal.exchange(nullptr)) {
+          spdlog::warn("sim_core: SimControl refused ({} so far): {}", im.progress.commands_refused.load(), why);
+        }
       }
     });
   }
@@ -246,21 +293,29 @@ CoreRunSummary CoreNode::run(const std::atomic<bool>& stop) {
 
   frames.start();
   while (!stop.load(std::memory_order_relaxed)) {
-    const std::uint64_t k = session.step();
-    // --- SimControl (newest command of this vehicle).
-    if (const msg::SimControl* c = im.ctl_in->poll(vid)) {
-      if (translate::check_sim_control(im.guard, im.g_ctl, *c).accepted()) {
-        switch (c->command()) {
-          case msg::SimCommand::START: paused = false; break;
-          case msg::SimCommand::PAUSE: paused = true; break;
-          case msg::SimCommand::RESET:
-            session.reset();
-            im.tire_states = {};
-            im.guard.reset_stamps();
-            break;
-          default: break;  // LOAD_SCENARIO, SET_PARAMETER, INJECT_FAULT: not handled by this core yet
-        }
+    // --- a scenario loaded by LOAD_SCENARIO replaces the run at this frame boundary, paused
+    //     at its step 0 unless a START followed the LOAD (conditions set by SimControl stay).
+    if (std::unique_ptr<LoadedRun> next = im.loader->take()) {
+      im.run.swap(next);
+      im.loader->retire(std::move(next));
+      im.run->session->set_conditions(im.conditions.model);
+      im.tire_states = {};
+      im.guard.reset_stamps();
+      if (im.loader->busy()) {
+        paused = true;  // more loads queued: a START waits for the last
+      } else {
+        paused = !im.start_after_load;
+        im.start_after_load = false;
       }
+    } else if (im.start_after_load && !im.loader->busy()) {
+      paused = false;  // the load failed: the START applies to the run there is
+      im.start_after_load = false;
+    }
+    FrameSession& session = *im.run->session;
+    const std::uint64_t k = session.step();
+    // --- SimControl: every command of this vehicle queued since the last frame, in order.
+    while (im.ctl_queue.pop(im.ctl)) {
+      if (translate::check_sim_control(im.guard, im.g_ctl, im.ctl).accepted()) im.sim_command(im.ctl, paused);
     }
     // --- ShipMotion (optional outside deck motion: newest accepted sample).
     if (const msg::ShipMotion* sm = im.ship_in->poll(0)) {
@@ -277,6 +332,7 @@ CoreRunSummary CoreNode::run(const std::atomic<bool>& stop) {
     const ModelOutputs before = session.outputs();  // tire-independent fields (probe, claw) are exact at x_k
     fill_vehicle_state(session, before, im.tire_states, vid, flags != 0, im.vs);
     fill_rsd_state(session, before, vid, im.rs);
+    apply_sensor_faults(im.conditions.sensors, im.vs, im.rs);
     const std::int64_t offered_ns = frames.now();
     im.vs_pub->offer(im.vs);
     im.rs_pub->offer(im.rs);
@@ -285,16 +341,16 @@ CoreRunSummary CoreNode::run(const std::atomic<bool>& stop) {
     bool got = false;
     const std::int64_t tire_deadline = frames.deadline_in_frame(o.tire_deadline_fraction);
     const auto lock_until = Clock::now() + lockstep_timeout;
-    for (;;) {
+    // INJECT_FAULT tire_service_failure: no answer is taken (the in-process model answers,
+    // also in lockstep).
+    const bool tires_failed = im.conditions.tire_service_failed;
+    while (!tires_failed) {
       if (const msg::TireForces* tf = im.tf_in->poll(vid)) {
         // Every sample is checked (and a bad one counted) before its stamp is looked at.
         if (!translate::check_tire_forces(im.guard, im.g_tire, *tf, k).accepted()) {
           // rejected: never used
         } else if (tf->stamp().step() == k) {
-          for (std::size_t w = 0; w < im.answers.size(); ++w) {
-            im.answers[w] = translate::from_msg(tf->wheels()[w]);
-            im.tire_states[w] = im.answers[w].state;
-          }
+          for (std::size_t w = 0; w < im.answers.size(); ++w) im.answers[w] = translate::from_msg(tf->wheels()[w]);
           got = true;
           round_trip.add(frames.now() - offered_ns);
           break;
@@ -312,7 +368,7 @@ CoreRunSummary CoreNode::run(const std::atomic<bool>& stop) {
       }
     }
     if (!got) {
-      if (lockstep) {
+      if (lockstep && !tires_failed) {
         sum.ok = false;
         sum.diagnostic = "lockstep: no valid tire answer for step " + std::to_string(k) + " within " +
                          std::to_string(o.lockstep_timeout_s) + " s";
@@ -321,20 +377,25 @@ CoreRunSummary CoreNode::run(const std::atomic<bool>& stop) {
       }
       ++sum.tire_misses;
       if (o.fallback_model) {
-        im.fallback->set_states(im.tire_states);
-        im.fallback->step(session.request(), session.dt_s(), im.answers);
-        for (std::size_t w = 0; w < im.answers.size(); ++w) im.tire_states[w] = im.answers[w].state;
+        im.run->fallback->set_states(im.tire_states);
+        im.run->fallback->step(session.request(), session.dt_s(), im.answers);
         flags |= msg::DEGRADED_TIRE_LATE | msg::DEGRADED_FALLBACK_MODEL;
       } else {
         flags |= msg::DEGRADED_TIRE_LATE;  // the last answer is held
       }
-      if (im.tf_in->status().matched_writers < 1) flags |= msg::DEGRADED_TIRE_SERVICE_LOST;
+      if (im.tf_in->status().matched_writers < 1 || im.conditions.tire_service_failed) {
+        flags |= msg::DEGRADED_TIRE_SERVICE_LOST;
+      }
     } else {
       ++sum.tire_answers_on_time;
       flags &= ~(msg::DEGRADED_TIRE_LATE | msg::DEGRADED_FALLBACK_MODEL | msg::DEGRADED_TIRE_SERVICE_LOST);
     }
     if (!lockstep) stats.record_tire_answer(!got);
     session.set_tire_answers(im.answers);
+    // The tire state moves on with the vehicle: a paused run keeps it as it is.
+    if (!paused) {
+      for (std::size_t w = 0; w < im.answers.size(); ++w) im.tire_states[w] = im.answers[w].state;
+    }
 
     // --- the outside RSD command.
     if (external) {
@@ -380,10 +441,11 @@ CoreRunSummary CoreNode::run(const std::atomic<bool>& stop) {
     health_flags |= flags;
 
     // --- outputs, then the step.
-    if (!paused && k % static_cast<std::uint64_t>(im.out_every) == 0 &&
-        (im.table.rows() == 0 || im.table.column(0).back() < session.t_s())) {
-      session.output_row(im.row);
-      im.table.append_row(im.row);
+    LoadedRun& run = *im.run;
+    if (!paused && k % static_cast<std::uint64_t>(run.out_every) == 0 &&
+        (run.table.rows() == 0 || run.table.column(0).back() < session.t_s())) {
+      session.output_row(run.row);
+      run.table.append_row(run.row);
     }
     if (session.finished()) break;
     if (!paused) {
@@ -428,6 +490,7 @@ CoreRunSummary CoreNode::run(const std::atomic<bool>& stop) {
   status_stop.store(true);
   if (status.joinable()) status.join();
 
+  const FrameSession& session = *im.run->session;
   sum.frames = frame_count;
   sum.sim_time_s = session.t_s();
   sum.wall_time_s = seconds_since(wall0);
@@ -448,15 +511,19 @@ CoreRunSummary CoreNode::run(const std::atomic<bool>& stop) {
   }
   const std::string rej = im.guard.report();
   if (!rej.empty()) os << rej << "\n";
+  const std::uint64_t refused = im.progress.commands_refused.load() + im.loader->failures();
+  if (refused > 0) os << "SimControl commands refused: " << refused << "\n";
+  if (im.ctl_queue.dropped() > 0) os << "SimControl commands dropped (queue full): " << im.ctl_queue.dropped() << "\n";
   sum.statistics = os.str();
 
-  if (!o.out_csv.empty() && im.table.rows() > 0) {
+  OutputTable& table = im.run->table;
+  if (!o.out_csv.empty() && table.rows() > 0) {
     RunInfo info = session.run_info();
     info.wall_time_s = sum.wall_time_s;
     info.notes += std::string(info.notes.empty() ? "" : "; ") + "distributed run (" + (lockstep ? "lockstep" : "real-time") +
                   "), " + std::to_string(sum.tire_misses) + " tire misses";
-    session.prepared().effects->transform_outputs(im.table);
-    write_run(o.out_csv, im.table, info);
+    session.prepared().effects->transform_outputs(table);
+    write_run(o.out_csv, table, info);
   }
   (void)fail;
   return sum;

@@ -41,6 +41,9 @@ int main(int argc, char** argv) {
   app.add_flag("--no-realtime-priority", no_rt, "Do not try SCHED_FIFO / mlockall");
   app.add_flag("--paused", o.start_paused, "Wait for a SimControl START");
   app.add_option("--dds-profile", o.dds_profile, "Participant profile (deckhand_local, deckhand_discovery_client, deckhand_secure)");
+  app.add_option("--scenario-dir", o.scenario_dir,
+                 "Where SimControl LOAD_SCENARIO names resolve (default: the scenario's folder)")
+      ->check(CLI::ExistingDirectory);
   app.add_option("--out", o.out_csv, "Write the run as a measurement CSV (+ YAML sidecar)");
   app.add_flag("--quiet", quiet, "No status line per second");
   CLI11_PARSE(app, argc, argv);

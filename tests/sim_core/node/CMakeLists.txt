@@ -21,3 +21,10 @@ deckhand_add_test(sim_core_netns_test
 target_compile_definitions(sim_core_netns_test PRIVATE DECKHAND_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
   FAST_DISCOVERY_SERVER="${NETNS_FAST_DISCOVERY_SERVER}")
 add_dependencies(sim_core_netns_test sim_core tire_service)
+
+# The SimControl catalogue (no processes).
+deckhand_add_test(sim_commands_test
+  SOURCES sim_commands_test.cpp
+  DEPS deckhand::sim_core_node
+  LABELS sim_core
+)

@@ -9,6 +9,8 @@
 
 #include <atomic>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <thread>
 
@@ -207,6 +209,72 @@ TEST_F(DistributedCore, RogueSamplesOnEveryInputTopicAreRejectedCountedAndNeverR
     ASSERT_NEAR(row[cy], csv.rows[0][cy], 1e-3);
     for (double v : row) ASSERT_TRUE(std::isfinite(v));
   }
+}
+
+// An instructor's session over SimControl, in lockstep so that the result is exact: the core
+// starts paused on one scenario; LOAD_SCENARIO switches it to another (from its scenario
+// folder), SET_PARAMETER makes the deck wet, START runs it, and INJECT_FAULT
+// tire_service_failure then takes the tire service out for a while (the in-process model, the
+// same function of the same tire state, answers). The run must be exactly the batch-frame run
+// of that scenario written with the wet deck; the fault must have replaced answers; a bad
+// command is refused and changes nothing.
+TEST_F(DistributedCore, SimControlLoadsAScenarioSetsTheDeckAndInjectsATireFaultExactly) {
+  namespace fs = std::filesystem;
+  const fs::path dir = path("scenarios");
+  fs::create_directories(dir);
+  fs::copy_file(scenario("case3_straighten"), dir / "dry.yaml");
+  {
+    // the same scenario written with the wet deck: the reference
+    std::ifstream in(scenario("case3_straighten"));
+    std::ofstream out(dir / "wet.yaml");
+    std::string line;
+    bool replaced = false;
+    while (std::getline(in, line)) {
+      if (line.rfind("deck_mu:", 0) == 0) {
+        line = "deck_mu: 0.3";
+        replaced = true;
+      }
+      out << line << "\n";
+    }
+    ASSERT_TRUE(replaced);
+  }
+  start("tire_service", {"--scenario", scenario("case1_lateral"), "--lockstep", "--quiet"});
+  const pid_t core = start("sim_core", {scenario("case1_lateral"), "--mode", "lockstep", "--paused", "--quiet",
+                                        "--scenario-dir", dir.string(), "--out", path("session.csv")});
+  dds::ParticipantOptions po;
+  po.name = "instructor";
+  dds::Participant p(po);
+  dds::Writer<msg::SimControl> ctl(p);
+  ASSERT_TRUE(ctl.wait_for_readers(1, std::chrono::seconds(20)));
+  std::uint64_t seq = 0;
+  auto send = [&](msg::SimCommand c, const std::string& arg = "", double value = 0.0) {
+    msg::SimControl m;
+    m.vehicle_id(1);
+    m.sequence_number(++seq);
+    m.command(c);
+    m.argument(arg);
+    m.value(value);
+    ASSERT_TRUE(ctl.write(m));
+  };
+  send(msg::SimCommand::SET_PARAMETER, "deck_friction", 0.3);   // unknown: refused
+  send(msg::SimCommand::LOAD_SCENARIO, "../case3_straighten.yaml");  // outside the folder: refused
+  send(msg::SimCommand::SET_PARAMETER, "deck_mu", 0.3);
+  send(msg::SimCommand::LOAD_SCENARIO, "dry.yaml");
+  send(msg::SimCommand::START);
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  send(msg::SimCommand::INJECT_FAULT, "tire_service_failure", 1.0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  send(msg::SimCommand::INJECT_FAULT, "tire_service_failure", 0.0);
+  const auto e = finish(core, std::chrono::seconds(300));
+  const std::string log = log_of("sim_core", 2);
+  ASSERT_TRUE(e.ok()) << log;
+  expect_same(read_csv(path("session.csv")), batch_frame((dir / "wet.yaml").string()), 0.0);
+  // The fault took answers away from the tire service for a while (lockstep summary:
+  // "lockstep: F frames, A tire answers").
+  const long frames = number_after(log, "lockstep: ");
+  const long answers = number_after(log, " frames, ");
+  EXPECT_LT(answers, frames - 100) << log;
+  EXPECT_GE(number_after(log, "SimControl commands refused: "), 2) << log;
 }
 
 }  // namespace

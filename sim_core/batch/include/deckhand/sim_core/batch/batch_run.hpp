@@ -79,6 +79,10 @@ RunResult run_with_tires(const Scenario& scenario, const PreparedRun& prepared, 
 // Builds the registry's tire models (tire_model/model_registry.hpp) and runs.
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options);
 
+// Frames per output interval of a frame-coupled run (the output times fall on frame
+// boundaries); throws std::invalid_argument when the frame rate is not a whole multiple.
+long frames_per_output(double frame_hz, double output_rate_hz);
+
 // What produced a run, for its sidecar (the integrator statistics and wall time are the caller's).
 RunInfo make_run_info(const Scenario& scenario, const PreparedRun& prepared, const RunOptions& options);
 

@@ -54,6 +54,10 @@ class FrameSession {
   const RsdOverride& rsd_command() const { return frame_.rsd; }
   // Deck motion from outside (ShipMotion); takes effect from the current step's kinematics on.
   void set_deck_motion(const DeckOverride& deck);
+  // Conditions from outside (deck friction, ship motion level, stuck carriage axis); take effect
+  // from the current step's kinematics on. Kept by reset().
+  void set_conditions(const ConditionOverride& conditions);
+  const ConditionOverride& conditions() const { return frame_.conditions; }
 
   // Outputs at the current step with the current answers held.
   ModelOutputs outputs() const { return model_->outputs(t_s(), x_.data(), frame_); }

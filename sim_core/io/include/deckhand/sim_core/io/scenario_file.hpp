@@ -72,4 +72,9 @@ struct Scenario {
 // deck mu values for `dry` / `wet` come from the vehicle file (loaded here).
 Scenario load_scenario_file(const std::string& path);
 
+// A scenario named from outside (SimControl LOAD_SCENARIO, a station): a relative path of a
+// .yaml file inside `dir`, without ".." (a remote command cannot reach other files).
+// Throws std::invalid_argument saying why the name is refused or the file is missing.
+std::string resolve_scenario_in(const std::string& dir, const std::string& name);
+
 }  // namespace deckhand::sim_core

@@ -82,6 +82,15 @@ struct DeckOverride {
   double accel_z_mps2 = 0.0;     // deck (heave) acceleration, z down
 };
 
+// Conditions set on a running simulation from outside (SimControl SET_PARAMETER and
+// INJECT_FAULT, sim_core/node/sim_commands.hpp); the defaults change nothing.
+struct ConditionOverride {
+  bool deck_mu_set = false;
+  double deck_mu = 0.0;                  // replaces the scenario's deck friction coefficient
+  double deck_motion_scale = 1.0;        // ship motion level: scales deck roll, pitch and accelerations
+  std::array<bool, 2> rsd_axis_stuck{};  // carriage axis (deck x, y) braked whatever it is commanded
+};
+
 // What the vehicle holds over one frame of the frame coupling (docs/coupling.md): the tire
 // side's answers for the frame's step k and the kinematics they were computed at.
 struct FrameInputs {
@@ -90,6 +99,7 @@ struct FrameInputs {
   bool use_sensitivity = true;  // false: plain zero-order hold (unstable for the stiff loops; tests)
   RsdOverride rsd;
   DeckOverride deck;
+  ConditionOverride conditions;
 };
 
 // The models of one wheel for the tire side (wheel_step.hpp) from a tire set and the model

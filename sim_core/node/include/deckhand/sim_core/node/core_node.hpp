@@ -5,8 +5,9 @@
 //        contact kinematics and the tire state the tire side continues from, claw, probe force,
 //        deck), deckhand/RsdState every frame, deckhand/Health every health period.
 // Reads  deckhand/TireForces (the answer to the current step), deckhand/RsdCommand (command
-//        drive with an outside controller), deckhand/SimControl (start, pause, reset, set
-//        parameter, inject fault), deckhand/ShipMotion (optional: deck attitude from outside).
+//        drive with an outside controller), deckhand/SimControl (start, pause, reset, load
+//        scenario, set parameter, inject fault: sim_commands.hpp, run_loader.hpp),
+//        deckhand/ShipMotion (optional: deck attitude from outside).
 // Every input is checked (translate/message_guards.hpp) before it can touch the state; rejected
 // samples are counted per topic and field.
 //
@@ -36,6 +37,7 @@ enum class TimingMode { kLockstep, kRealtime };
 
 struct CoreNodeOptions {
   std::string scenario;                  // scenario file
+  std::string scenario_dir;              // where LOAD_SCENARIO names resolve (default: the scenario's folder)
   FrameSessionOptions session;           // run options (frame_hz, duration, effects, ...), outside RSD command
   TimingMode mode = TimingMode::kRealtime;
   std::uint32_t vehicle_id = 1;
@@ -48,7 +50,7 @@ struct CoreNodeOptions {
   double health_period_s = 0.25;
   bool realtime_priority = true;         // try SCHED_FIFO and mlockall (falls back with one warning)
   bool start_paused = false;             // wait for SimControl START
-  std::string out_csv;                   // the run as a measurement CSV + sidecar at the end
+  std::string out_csv;                   // the (last loaded) run as a measurement CSV + sidecar at the end
   bool progress = true;                  // a status line per second
 };
 
