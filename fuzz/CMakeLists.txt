@@ -50,20 +50,19 @@ function(deckhand_add_fuzzer name)
   target_link_libraries(${exe} PRIVATE ${ARG_DEPS})
 endfunction()
 
-# The short libFuzzer run: scripts/fuzz.sh, 10 s per target, in a clang build folder of its
-# own under this build (about 4 minutes to build the first time on an idle 2-core machine,
-# 11 minutes when it is busy; then 8 x 10 s of fuzzing). Off by default to keep the suite
-# under 15 minutes on 2 cores (the suite replays the corpus through every target instead);
-# -DDECKHAND_FUZZ_IN_SUITE=ON registers it when clang++ is installed.
-# The CI-sized run is `scripts/fuzz.sh 60`, a long one `scripts/fuzz.sh 3600`.
+# The short libFuzzer run of the test suite: scripts/fuzz.sh 5 (5 s per target, 8 targets)
+# in a clang build folder of its own under this build. scripts/test.sh builds that folder
+# before ctest (about 4 minutes on an idle 2-core machine), so the test only fuzzes; run
+# alone, the test builds it first. Registered when clang++ is installed. The CI-sized run
+# is `scripts/fuzz.sh 60`, a long one `scripts/fuzz.sh 3600`.
 find_program(DECKHAND_CLANGXX clang++)
 include(CMakeDependentOption)
-cmake_dependent_option(DECKHAND_FUZZ_IN_SUITE "Short libFuzzer run (scripts/fuzz.sh 10) as a test" OFF
+cmake_dependent_option(DECKHAND_FUZZ_IN_SUITE "Short libFuzzer run (scripts/fuzz.sh 5) as a test" ON
                        "DECKHAND_BUILD_TESTS;NOT DECKHAND_FUZZ;DECKHAND_CLANGXX" OFF)
 if(DECKHAND_FUZZ_IN_SUITE)
   add_test(NAME fuzz.libfuzzer_short_run_finds_nothing
            COMMAND ${CMAKE_COMMAND} -E env FUZZ_BUILD_DIR=${CMAKE_BINARY_DIR}/fuzz-clang
-                   bash ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh 10)
+                   bash ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh 5)
   set_tests_properties(fuzz.libfuzzer_short_run_finds_nothing PROPERTIES TIMEOUT 1500 LABELS fuzz_run)
 endif()
 

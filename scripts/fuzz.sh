@@ -10,12 +10,19 @@
 # fuzz/corpus/<target>/ once fixed: the test suite replays that folder.
 #
 # Usage: scripts/fuzz.sh [seconds per target, default 60] [target ...]
-#   scripts/fuzz.sh 10                  # the short run of the test suite (label fuzz_run)
+#        scripts/fuzz.sh --build-only   # builds the targets and stops (scripts/test.sh does
+#                                       # this before ctest, so the suite's run only fuzzes)
+#   scripts/fuzz.sh 5                   # the short run of the test suite (label fuzz_run)
 #   scripts/fuzz.sh 600 fuzz_tir        # a longer run of one target
 #   FUZZ_FORK=2 scripts/fuzz.sh 3600    # an hour per target, two fuzzing processes each
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
+build_only=0
+if [ "${1:-}" = "--build-only" ]; then
+  build_only=1
+  shift
+fi
 seconds=${1:-60}
 shift || true
 targets=("$@")
@@ -33,6 +40,10 @@ fi
 cmake -S . -B "$build" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DDECKHAND_FUZZ=ON -DDECKHAND_BUILD_TESTS=OFF -DDECKHAND_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$build" -j"$jobs" --target "${targets[@]}" >/dev/null
+if [ $build_only -eq 1 ]; then
+  echo "fuzz: targets built in $build"
+  exit 0
+fi
 
 # Seeds: the project's own files, cut to at most 80 lines (libFuzzer mutates small inputs
 # far faster; the readers' per-line logic is the same).
