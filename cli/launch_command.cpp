@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "deckhand/tire_model/model_registry.hpp"
 #include "deckhand/launch/launch.hpp"
 
 namespace deckhand::cli {
@@ -30,7 +31,8 @@ void add_launch_command(CLI::App& app) {
                   "manoeuvre; operator: rsd_controller takes keyboard commands")
       ->check(CLI::IsMember({"none", "scripted", "operator"}));
   cmd->add_option("--domain", *domain, "DDS domain id (default 100 + pid % 100)")->check(CLI::Range(0, 232));
-  cmd->add_option("--tire-model", o->tire_model, "Tire model on every wheel");
+  cmd->add_option("--tire-model", o->tire_model, "Tire model on every wheel (the registry's names)")
+      ->check(CLI::IsMember(tire_model::steady_state_model_names()));
   cmd->add_option("--effects", o->effects, "Effects relative to the default model");
   cmd->add_option("--log-dir", o->log_dir, "Write each process's output to DIR/<process>.log");
   cmd->add_flag("--no-progress", [o](std::int64_t) { o->progress = false; }, "No status line per second");

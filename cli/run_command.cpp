@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "deckhand/tire_model/model_registry.hpp"
 #include "cli/option_checks.hpp"
 #include "cli/staged_outputs.hpp"
 #include "deckhand/report/svg_plot.hpp"
@@ -153,8 +154,8 @@ void add_run_command(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   auto* cmd = app.add_subcommand("run", "Simulate a scenario in batch mode and write the measurement CSV + sidecar");
   cmd->add_option("scenario", args->scenario, "Scenario file (data/scenarios/*.yaml)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--tire-model", args->tire_model, "Tire model on every wheel: mf, similarity, smiley_horne, brush")
-      ->check(CLI::IsMember({"mf", "similarity", "smiley_horne", "brush"}));
+  cmd->add_option("--tire-model", args->tire_model, "Tire model on every wheel (the registry's names)")
+      ->check(CLI::IsMember(tire_model::steady_state_model_names()));
   cmd->add_flag("--no-transient", args->no_transient, "Steady-state tires at the kinematic slips");
   cmd->add_option("--effects", args->effects, "Effects relative to the default model, e.g. +turn_slip,-castor_friction");
   cmd->add_option("--effect-param", args->effect_params, "Effect parameter, e.g. castor_friction.torque_Nm=120");

@@ -12,6 +12,7 @@ deckhand_add_test(sim_core_test
     frame_coupling_test.cpp
     tire_sides_test.cpp
     frame_conditions_test.cpp
+    effect_switches_test.cpp
   DEPS deckhand::sim_core deckhand::tire_io deckhand::tire_model
   LABELS sim_core
 )

@@ -1,6 +1,8 @@
 // Bad vehicle and scenario files give errors naming the file and key.
 #include <gtest/gtest.h>
 
+#include "deckhand/tire_model/model_registry.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -81,6 +83,23 @@ TEST(ScenarioFile, UnknownKeyAndBadLegNameFileAndKey) {
   } catch (const SimFileError& e) {
     EXPECT_EQ(e.key(), "output_hz");
     EXPECT_EQ(e.line(), 6);
+  }
+}
+
+// Tire model names come from the registry and are checked when the scenario is read.
+TEST(ScenarioFile, UnknownTireModelIsRefusedAtLoadNamingTheKnownOnes) {
+  const std::string path = (fs::temp_directory_path() / "deckhand_bad_tire_model.yaml").string();
+  std::ofstream(path) << "vehicle: seahawk_dltv\nduration_s: 5\ninitial: {heading_deg: 0}\ndeck_mu: dry\n"
+                         "drive: {mode: claw, legs: []}\ntires: {main: mf, tail: pacejka89}\n";
+  try {
+    load_scenario_file(path);
+    FAIL() << "no error";
+  } catch (const SimFileError& e) {
+    EXPECT_EQ(e.key(), "tires.tail");
+    EXPECT_EQ(e.line(), 6);
+    for (const auto& name : tire_model::steady_state_model_names()) {
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+    }
   }
 }
 

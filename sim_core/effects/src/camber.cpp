@@ -19,8 +19,8 @@ class Camber final : public Effect {
   std::vector<EffectParameter> parameters() const override {
     return {{"main_static_camber_deg", "deg", -5.0, 5.0, 1.5}};
   }
-  void configure(ModelConfig& c, const EffectSettings& s) const override {
-    c.main_static_camber_rad = s.values[0] * kRadPerDeg;
+  void configure(ModelConfig& c, const EffectSettings& s, bool on) const override {
+    c.main_static_camber_rad = on ? s.values[0] * kRadPerDeg : 0.0;
   }
 };
 

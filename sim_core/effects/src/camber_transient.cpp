@@ -25,8 +25,9 @@ class CamberTransient final : public Effect {
                                      c.main_tire.properties.effects.non_lagging_camber_fraction,
                                      c.tail_tire.properties.effects.non_lagging_camber_fraction);
   }
-  void configure(ModelConfig& c, const EffectSettings& s) const override {
-    c.tire.camber_transient = true;
+  void configure(ModelConfig& c, const EffectSettings& s, bool on) const override {
+    c.tire.camber_transient = on;
+    if (!on) return;
     c.main_tire.properties.effects.non_lagging_camber_fraction = s.values[0];
     c.tail_tire.properties.effects.non_lagging_camber_fraction = s.values[0];
   }

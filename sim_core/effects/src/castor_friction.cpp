@@ -27,7 +27,9 @@ class CastorFriction final : public Effect {
             {"stick_stiffness_Nm_per_rad", "Nm/rad", 1e3, 1e6, 2e4},
             {"creep_rate_radps", "rad/s", 1e-6, 1e-2, 1e-4}};
   }
-  void configure(ModelConfig& config, const EffectSettings& s) const override {
+  void configure(ModelConfig& config, const EffectSettings& s, bool on) const override {
+    config.castor_friction = CastorFrictionConfig{};  // off: no friction torque
+    if (!on) return;
     config.castor_friction.torque_Nm = s.values[0];
     config.castor_friction.stick_stiffness_Nm_per_rad = s.values[1];
     config.castor_friction.creep_rate_radps = s.values[2];

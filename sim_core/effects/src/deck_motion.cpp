@@ -12,7 +12,7 @@ class Effect_deck_motion final : public Effect {
   }
   std::string_view signature() const override { return "deck roll and pitch"; }
   bool default_on() const override { return true; }
-  void configure(ModelConfig& c, const EffectSettings&) const override { c.deck_motion = true; }
+  void configure(ModelConfig& c, const EffectSettings&, bool on) const override { c.deck_motion = on; }
 };
 
 }  // namespace

@@ -1,5 +1,5 @@
 // The effects catalogue. Registering an effect: one line in DECKHAND_EFFECTS below (its
-// file defines `const Effect& <name>_effect()`), and its .cpp in effects/CMakeLists.txt.
+// file in src/ defines `const Effect& <name>_effect()`; CMake compiles every file in src/).
 #include "deckhand/sim_core/effects/effect_registry.hpp"
 
 // clang-format off

@@ -139,20 +139,8 @@ double EffectSet::parameter(const std::string& effect, const std::string& parame
 const EffectSettings& EffectSet::settings(const std::string& effect) const { return entry(effect).settings; }
 
 void EffectSet::configure(ModelConfig& config) const {
-  // The bare model: every catalogue switch off.
-  config.tire.steady.load_sensitivity = false;
-  config.tire.steady.turn_slip = false;
-  config.tire.nonlinear_relaxation = false;
-  config.tire.low_speed_damping = false;
-  config.tire.rolling_resistance = false;
-  config.tire.camber_transient = false;
-  config.tire.ply_steer_conicity = false;
-  config.deck_motion = false;
-  config.main_static_camber_rad = 0.0;
-  config.castor_friction = CastorFrictionConfig{};
-  for (const auto& e : entries_) {
-    if (e.on) e.effect->configure(config, e.settings);
-  }
+  // Every effect sets its own part of the model, on or off.
+  for (const auto& e : entries_) e.effect->configure(config, e.settings, e.on);
 }
 
 void EffectSet::add_body_loads(const VehicleView& view, Loads& loads) const {

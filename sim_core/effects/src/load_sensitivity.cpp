@@ -12,7 +12,7 @@ class Effect_load_sensitivity final : public Effect {
   }
   std::string_view signature() const override { return "normal-load change, load transfer"; }
   bool default_on() const override { return true; }
-  void configure(ModelConfig& c, const EffectSettings&) const override { c.tire.steady.load_sensitivity = true; }
+  void configure(ModelConfig& c, const EffectSettings&, bool on) const override { c.tire.steady.load_sensitivity = on; }
 };
 
 }  // namespace

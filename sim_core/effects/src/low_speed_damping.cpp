@@ -12,7 +12,7 @@ class Effect_low_speed_damping final : public Effect {
   }
   std::string_view signature() const override { return "oscillation at standstill"; }
   bool default_on() const override { return true; }
-  void configure(ModelConfig& c, const EffectSettings&) const override { c.tire.low_speed_damping = true; }
+  void configure(ModelConfig& c, const EffectSettings&, bool on) const override { c.tire.low_speed_damping = on; }
 };
 
 }  // namespace

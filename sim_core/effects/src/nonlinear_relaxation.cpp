@@ -12,7 +12,7 @@ class Effect_nonlinear_relaxation final : public Effect {
   }
   std::string_view signature() const override { return "large transient slip"; }
   bool default_on() const override { return true; }
-  void configure(ModelConfig& c, const EffectSettings&) const override { c.tire.nonlinear_relaxation = true; }
+  void configure(ModelConfig& c, const EffectSettings&, bool on) const override { c.tire.nonlinear_relaxation = on; }
 };
 
 }  // namespace

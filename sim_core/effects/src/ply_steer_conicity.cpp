@@ -31,8 +31,9 @@ class PlySteerConicity final : public Effect {
     s.values[1] = same_on_both_tires("ply_steer_conicity.conicity_force_per_Fz", main.conicity_force_per_Fz,
                                      tail.conicity_force_per_Fz);
   }
-  void configure(ModelConfig& c, const EffectSettings& s) const override {
-    c.tire.ply_steer_conicity = true;
+  void configure(ModelConfig& c, const EffectSettings& s, bool on) const override {
+    c.tire.ply_steer_conicity = on;
+    if (!on) return;
     for (auto* t : {&c.main_tire, &c.tail_tire}) {
       t->properties.effects.ply_steer_rad = s.values[0] * kRadPerDeg;
       t->properties.effects.conicity_force_per_Fz = s.values[1];

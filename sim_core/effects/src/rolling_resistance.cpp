@@ -12,7 +12,7 @@ class Effect_rolling_resistance final : public Effect {
   }
   std::string_view signature() const override { return "sign of rolling speed"; }
   bool default_on() const override { return true; }
-  void configure(ModelConfig& c, const EffectSettings&) const override { c.tire.rolling_resistance = true; }
+  void configure(ModelConfig& c, const EffectSettings&, bool on) const override { c.tire.rolling_resistance = on; }
 };
 
 }  // namespace

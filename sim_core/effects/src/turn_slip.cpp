@@ -31,8 +31,9 @@ class TurnSlip final : public Effect {
     s.values[2] = same_on_both_tires("turn_slip.spin_relaxation_length_m", main.spin_relaxation_length_m,
                                      tail.spin_relaxation_length_m);
   }
-  void configure(ModelConfig& c, const EffectSettings& s) const override {
-    c.tire.steady.turn_slip = true;
+  void configure(ModelConfig& c, const EffectSettings& s, bool on) const override {
+    c.tire.steady.turn_slip = on;
+    if (!on) return;
     c.main_tire.properties.turn_slip.torsional_stiffness_Nm_per_rad = s.values[0];
     c.tail_tire.properties.turn_slip.torsional_stiffness_Nm_per_rad = s.values[1];
     c.main_tire.properties.turn_slip.spin_relaxation_length_m = s.values[2];

@@ -1,5 +1,6 @@
 #include "deckhand/sim_core/io/scenario_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include "deckhand/sim_core/io/vehicle_file.hpp"
 #include "deckhand/config/yaml_reader.hpp"
 #include "deckhand/sim_core/effects/switch_spec.hpp"
+#include "deckhand/tire_model/model_registry.hpp"
 
 namespace deckhand::sim_core {
 namespace {
@@ -248,6 +250,16 @@ Scenario load_scenario_file(const std::string& path) {
     YamlMap t = top.map("tires");
     sc.tire_main = t.string_or("main", sc.tire_main);
     sc.tire_tail = t.string_or("tail", sc.tire_tail);
+    // Tire model names from the registry, checked here so that the error names the line.
+    const std::vector<std::string> known = tire_model::steady_state_model_names();
+    for (const auto& [key, name] : {std::pair<const char*, const std::string*>{"main", &sc.tire_main},
+                                    std::pair<const char*, const std::string*>{"tail", &sc.tire_tail}}) {
+      if (std::find(known.begin(), known.end(), *name) == known.end()) {
+        std::string list;
+        for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+        t.fail(key, "unknown tire model '" + *name + "' (known: " + list + ")");
+      }
+    }
     sc.transient = t.boolean_or("transient", sc.transient);
     t.finish();
   }

@@ -10,6 +10,7 @@
 
 #include "deckhand/realtime/realtime_setup.hpp"
 #include "deckhand/sim_core/node/core_node.hpp"
+#include "deckhand/tire_model/model_registry.hpp"
 
 namespace {
 std::atomic<bool> g_stop{false};
@@ -28,7 +29,8 @@ int main(int argc, char** argv) {
   app.add_option("--duration", duration, "Simulated time, s (default: the scenario's)")->check(CLI::PositiveNumber);
   app.add_option("--frame-hz", o.session.run.frame_hz, "Frame rate, Hz")->check(CLI::Range(1.0, 20000.0));
   app.add_option("--vehicle-id", o.vehicle_id, "Vehicle id (the DDS key)");
-  app.add_option("--tire-model", tire_model, "Tire model on every wheel");
+  app.add_option("--tire-model", tire_model, "Tire model on every wheel (the registry's names)")
+      ->check(CLI::IsMember(deckhand::tire_model::steady_state_model_names()));
   app.add_option("--effects", effects, "Effects relative to the default model");
   app.add_flag("--external-rsd", external, "The RSD carriage takes RsdCommand from an outside controller");
   app.add_option("--tire-deadline", o.tire_deadline_fraction, "Tire answer deadline, fraction of the frame")

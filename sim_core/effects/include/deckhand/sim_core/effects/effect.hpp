@@ -1,15 +1,16 @@
 // Effect: one named, documented, switchable piece of physics of the effects catalogue
 // (physics.md section 6). Adding an effect = one C++ file in sim_core/effects/src/
-// defining a class derived from Effect and a `const Effect& <name>_effect()` accessor,
-// plus one line in effect_registry.cpp's table. docs: "How to add an effect".
+// (compiled by a glob: no CMake line) defining a class derived from Effect and a
+// `const Effect& <name>_effect()` accessor, plus one line in effect_registry.cpp's table.
+// docs/workbench.md: "How to add an effect".
 //
 // What an effect can contribute (override only what it needs):
-//  - configure(): switches and parameters fixed for the run (tire options, tire data,
-//    vehicle geometry), applied before the tire models are built.
+//  - configure(config, s, on): its switch and parameters fixed for the run (tire options,
+//    tire data, vehicle geometry), applied before the tire models are built. Called for
+//    every effect, on or off: an effect that owns a switch sets it to `on` (so the model is
+//    exactly the catalogue's switches, whatever config held before).
 //  - read_tire_values(): for parameters that are tire data, the tire files are their one
-//    source: the defaults are read from the loaded tires (configure() writes them back). The base model has
-//    every catalogue switch OFF (EffectSet::configure resets them); an effect that is on
-//    turns its part on.
+//    source: the defaults are read from the loaded tires (configure() writes them back).
 //  - add_body_loads(): extra loads at every right-hand-side evaluation (body force and
 //    yaw moment, castor-pivot moment, wheel spin torques). Pure: no I/O, no allocation,
 //    no exceptions.
@@ -69,7 +70,7 @@ class Effect {
   // Measurement effects act on a named output channel (EffectSettings::channel).
   virtual bool acts_on_channel() const { return false; }
 
-  virtual void configure(ModelConfig& /*config*/, const EffectSettings& /*s*/) const {}
+  virtual void configure(ModelConfig& /*config*/, const EffectSettings& /*s*/, bool /*on*/) const {}
   // Parameters that are tire data: copy their values from the loaded tires of config into
   // s.values (parameters() order), the inverse of configure(). Throws std::invalid_argument
   // when one parameter serves both tires and the tire files disagree.
