@@ -1,40 +1,16 @@
 // YAML tire files (tire_io::parse_tire_data, the path of `--tire x.yaml`): refused with
-// a TireFileError, or accepted with finite coefficients and a Magic Formula that gives
-// finite forces at the nominal load.
-#include <cmath>
+// a TireFileError, or accepted and meeting tire_contract.hpp.
 #include <string>
 
 #include "deckhand/tire_io/tire_loader.hpp"
-#include "deckhand/tire_model/magic_formula.hpp"
 #include "fuzz_support.hpp"
-
-namespace {
-
-void check_accepted(const deckhand::tire_model::TireData& d) {
-  using deckhand::fuzz::require;
-#define DECKHAND_FUZZ_FINITE(section, name, default_value, description) \
-  require(std::isfinite(d.mf.name), #name " is not finite");
-  DECKHAND_MF_NUMERIC_COEFFICIENTS(DECKHAND_FUZZ_FINITE)
-#undef DECKHAND_FUZZ_FINITE
-  require(d.mf.FNOMIN > 0.0 && d.mf.UNLOADED_RADIUS > 0.0, "FNOMIN or UNLOADED_RADIUS not positive");
-  const auto mf = deckhand::tire_model::make_magic_formula_model(d);
-  deckhand::tire_model::SlipInputs in;
-  in.fz_N = d.mf.FNOMIN;
-  in.mu = d.mf.reference_mu;
-  for (const double alpha : {-0.1, 0.0, 0.1}) {
-    in.alpha_rad = alpha;
-    const auto f = mf->evaluate(in, deckhand::tire_model::SteadyStateOptions{});
-    require(std::isfinite(f.fx_N) && std::isfinite(f.fy_N) && std::isfinite(f.mz_Nm),
-            "an accepted tire gives a non-finite force at the nominal load");
-  }
-}
-
-}  // namespace
+#include "tire_contract.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   deckhand::fuzz::expect_only<>([&] {
-    check_accepted(deckhand::tire_io::parse_tire_data(text, "fuzz.yaml", deckhand::tire_io::TireFileFormat::kYaml));
+    using deckhand::tire_io::TireFileFormat;
+    deckhand::fuzz::check_accepted_tire(deckhand::tire_io::parse_tire_data(text, "fuzz.yaml", TireFileFormat::kYaml));
   });
   return 0;
 }
