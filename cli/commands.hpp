@@ -9,6 +9,7 @@ void add_tire_commands(CLI::App& app);   // tire_commands.cpp
 void add_run_command(CLI::App& app);     // run_command.cpp
 void add_workbench_commands(CLI::App& app);  // workbench_commands.cpp: compare, diagnose, synth
 void add_launch_command(CLI::App& app);      // launch_command.cpp: the distributed system on this host
-void add_mcap_commands(CLI::App& app);       // mcap_commands.cpp: mcap info, mcap recover
+void add_mcap_commands(CLI::App& app);       // mcap_commands.cpp: mcap info, recover, export
+void add_record_command(CLI::App& app);      // record_command.cpp: record DDS topics into MCAP
 
 }  // namespace deckhand::cli

@@ -32,6 +32,8 @@ void add_launch_command(CLI::App& app) {
   cmd->add_option("--domain", *domain, "DDS domain id (default 100 + pid % 100)")->check(CLI::Range(0, 232));
   cmd->add_option("--tire-model", o->tire_model, "Tire model on every wheel");
   cmd->add_option("--effects", o->effects, "Effects relative to the default model");
+  cmd->add_option("--record", o->record_path, "Also record the topics to this MCAP file (recorder joins before sim_core)");
+  cmd->add_option("--record-topics", o->record_topics, "Topics to record: comma-separated globs (default all)");
   cmd->add_option("--log-dir", o->log_dir, "Write each process's output to DIR/<process>.log");
   cmd->add_flag("--no-progress", [o](std::int64_t) { o->progress = false; }, "No status line per second");
   cmd->callback([o, duration, frame_hz, domain]() {

@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   cli::add_workbench_commands(app);
   cli::add_launch_command(app);
   cli::add_mcap_commands(app);
+  cli::add_record_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

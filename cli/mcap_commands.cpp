@@ -1,12 +1,16 @@
-// `deckhand mcap info FILE` and `deckhand mcap recover IN --out OUT`: thin adapters over
-// deckhand::mcap (recorder/mcap). (`deckhand mcap export` comes with the recorder's DDS layer.)
+// `deckhand mcap info FILE`, `deckhand mcap recover IN --out OUT` and `deckhand mcap export FILE
+// --out run.csv`: thin adapters over deckhand::mcap (recorder/mcap) and
+// deckhand::record_export (recorder/export).
 #include <iostream>
 #include <memory>
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/option_checks.hpp"
+#include "cli/staged_outputs.hpp"
 #include "deckhand/mcap/info.hpp"
 #include "deckhand/mcap/recover.hpp"
+#include "deckhand/record_export/measurement_export.hpp"
 
 namespace deckhand::cli {
 namespace {
@@ -37,10 +41,29 @@ int run_recover(const McapRecoverArgs& a) {
   return 0;
 }
 
+struct McapExportArgs {
+  std::string file;
+  std::string out;
+  record_export::ExportOptions options;
+  double rate_hz = 0.0;
+};
+
+int run_export(McapExportArgs a) {
+  std::vector<std::string> inputs = {a.file};
+  if (!a.options.scenario_path.empty()) inputs.push_back(a.options.scenario_path);
+  StagedOutputs outputs(inputs);
+  const std::string csv = outputs.stage_measurement(a.out, "--out");
+  if (a.rate_hz > 0.0) a.options.output_rate_hz = a.rate_hz;
+  const record_export::ExportSummary sum = record_export::export_measurement(a.file, csv, a.options);
+  outputs.commit();
+  std::cout << sum.describe() << "wrote " << a.out << " and its sidecar\n";
+  return 0;
+}
+
 }  // namespace
 
 void add_mcap_commands(CLI::App& app) {
-  auto* mcap = app.add_subcommand("mcap", "MCAP recordings: information, recovery of unclosed or damaged files");
+  auto* mcap = app.add_subcommand("mcap", "MCAP recordings: information, recovery of unclosed or damaged files, export to a measurement");
   mcap->require_subcommand(1);
   {
     auto a = std::make_shared<McapInfoArgs>();
@@ -67,6 +90,26 @@ void add_mcap_commands(CLI::App& app) {
         ->check(CLI::IsMember({"none", "lz4", "zstd"}));
     cmd->callback([a] {
       const int rc = run_recover(*a);
+      if (rc != 0) throw CLI::RuntimeError(rc);
+    });
+  }
+  {
+    auto a = std::make_shared<McapExportArgs>();
+    auto* cmd = mcap->add_subcommand(
+        "export", "A recorded run to the measurement CSV format with its YAML sidecar (for deckhand compare / diagnose)");
+    cmd->add_option("file", a->file, "MCAP recording (deckhand record, deckhand launch --record)")
+        ->required()
+        ->check(CLI::ExistingFile);
+    cmd->add_option("--out", a->out, "Measurement CSV to write (sidecar: same stem, .yaml)")->required();
+    cmd->add_option("--scenario", a->options.scenario_path, "Scenario of the run (default: the one the recording names)")
+        ->check(CLI::ExistingFile);
+    cmd->add_option("--vehicle-id", a->options.vehicle_id, "Vehicle to export (the DDS key)");
+    cmd->add_option("--rate-hz", a->rate_hz, "Output rate (default: the scenario's)")
+        ->check(plausible_positive(config::Quantity::kRate_Hz));
+    cmd->add_option("--tire-model", a->options.tire_model, "Tire model the run used (sidecar)");
+    cmd->add_option("--effects", a->options.effects, "Effects the run used, relative to the default model (sidecar)");
+    cmd->callback([a] {
+      const int rc = run_export(*a);
       if (rc != 0) throw CLI::RuntimeError(rc);
     });
   }

@@ -16,6 +16,7 @@
 #include "deckhand/dds/reader.hpp"
 #include "deckhand/dds/shm_files.hpp"
 #include "deckhand/launch/process_set.hpp"
+#include "deckhand/record/recorder.hpp"
 
 namespace deckhand::launch {
 namespace {
@@ -78,6 +79,34 @@ int run_launch(const LaunchOptions& o, const std::atomic<bool>& stop) {
   if (!o.effects.empty()) core.args.insert(core.args.end(), {"--effects", o.effects});
   core.args.insert(core.args.end(), o.core_args.begin(), o.core_args.end());
 
+  // Recorder (its own participant in this process), before the core so that it sees step 0.
+  std::unique_ptr<record::Recorder> recorder;
+  if (!o.record_path.empty()) {
+    record::RecorderOptions ro;
+    ro.out_path = o.record_path;
+    ro.capture.participant.name = "deckhand_recorder";
+    ro.capture.participant.domain_id = domain;
+    ro.capture.filter.include = record::split_patterns(o.record_topics);
+    ro.channel_metadata["scenario"] = o.scenario;
+    recorder = std::make_unique<record::Recorder>(ro);
+    recorder->start();
+    std::vector<std::string> need;
+    int core_topics = 0;  // of the three the core writes
+    for (const auto* t : recorder->topics()) {
+      if (t->topic == "deckhand/TireForces") need.push_back(t->topic);
+      if (t->topic == "deckhand/RsdCommand" && ctl_pid >= 0) need.push_back(t->topic);
+      if (t->topic == "deckhand/VehicleState" || t->topic == "deckhand/RsdState" || t->topic == "deckhand/Health") {
+        ++core_topics;
+      }
+    }
+    if (!recorder->wait_for_writers(need, 10.0)) {
+      std::cout << "launch: warning: the recorder has not found every helper's writer within 10 s\n";
+    }
+    // The core waits for the recorder's readers of its topics (all three, or it would wait in vain).
+    if (core_topics == 3) core.args.insert(core.args.end(), {"--extra-readers", "1"});
+    std::cout << "launch: recording " << recorder->topics().size() << " topics to " << o.record_path << "\n";
+  }
+
   // Health monitor (this process joins the domain as one more participant).
   HealthView view;
   std::unique_ptr<dds::Participant> participant;
@@ -138,6 +167,12 @@ int run_launch(const LaunchOptions& o, const std::atomic<bool>& stop) {
       }
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (recorder) {
+    // The core has ended (or been stopped): let the last samples arrive, then close the file.
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    std::cout << recorder->finish().describe();
+    recorder.reset();
   }
   health_thread.reset();
   reader.reset();

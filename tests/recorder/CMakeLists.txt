@@ -1,2 +1,3 @@
 add_subdirectory(mcap)
 add_subdirectory(js)
+add_subdirectory(record)

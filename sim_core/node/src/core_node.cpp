@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -168,7 +169,10 @@ CoreRunSummary CoreNode::run(const std::atomic<bool>& stop) {
     // A VehicleState reader alone may be a controller or a recorder: the tire side is there
     // when its TireForces writer is matched too.
     const auto tires_until = Clock::now() + timeout;
-    bool tires = im.vs_writer->wait_for_readers(1, timeout);
+    // --extra-readers: a recorder started before the core is one more reader of every topic the
+    // core writes; waiting for it means its recording starts at step 0.
+    const int extra = std::max(0, o.extra_readers);
+    bool tires = im.vs_writer->wait_for_readers(1 + extra, timeout);
     while (tires && im.tf_in->status().matched_writers < 1) {
       if (Clock::now() >= tires_until) {
         tires = false;
@@ -184,6 +188,11 @@ CoreRunSummary CoreNode::run(const std::atomic<bool>& stop) {
         return sum;
       }
       spdlog::warn("sim_core: no tire_service yet; starting with the in-process tire model");
+    }
+    if (extra > 0) {
+      const bool rs = im.rs_writer->wait_for_readers((external ? 1 : 0) + extra, timeout);
+      const bool h = im.health_writer->wait_for_readers(extra, timeout);
+      if (!rs || !h) spdlog::warn("sim_core: not every expected reader (--extra-readers {}) found; starting anyway", extra);
     }
     if (external) {
       const auto until = Clock::now() + timeout;

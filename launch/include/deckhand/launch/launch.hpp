@@ -3,7 +3,8 @@
 // shared memory), shows the core's progress from its Health topic (sim time, frame statistics,
 // degraded flags) once a second, and stops everything cleanly when the scenario ends or on
 // SIGINT/SIGTERM, leaving no shared-memory files behind (ProcessSet). The run is written by
-// sim_core as a measurement CSV + sidecar (--out), so the workbench compares it as a batch run.
+// sim_core as a measurement CSV + sidecar (--out), so the workbench compares it as a batch run;
+// --record writes every topic to MCAP as well.
 #pragma once
 
 #include <atomic>
@@ -26,6 +27,11 @@ struct LaunchOptions {
   std::vector<std::string> core_args;     // passed to sim_core as they are
   bool progress = true;
   std::string log_dir;                    // empty: children write to this terminal
+  // --record FILE: an MCAP recorder (recorder/record) joins the domain before sim_core starts
+  // (sim_core waits for its VehicleState reader), records the selected topics, and closes
+  // the file after the core has ended.
+  std::string record_path;
+  std::string record_topics;              // comma-separated globs; empty: every topic
 };
 
 // Runs the system; returns the process exit code (sim_core's; 2 if a process failed to start

@@ -43,6 +43,8 @@ struct CoreNodeOptions {
   double tire_deadline_fraction = 0.6;   // realtime: the answer must be there by this fraction of the frame
   double lockstep_timeout_s = 10.0;      // lockstep: no answer for this long is an error
   double discovery_timeout_s = 10.0;     // wait this long for the tire_service (and controller) at start
+  int extra_readers = 0;                 // readers beyond tire side / controller to wait for on every topic the
+                                         // core writes (1: a recorder started before the core sees step 0)
   double controller_timeout_s = 0.25;    // realtime: no RsdCommand for this long -> safe stop
   bool fallback_model = true;            // realtime miss: in-process tire model (false: hold the last answer)
   double health_period_s = 0.25;
