@@ -84,7 +84,12 @@ ExportSummary export_measurement(const std::string& mcap_path, const std::string
   const bool claw = first.claw_drive();
   const DriveMode drive = claw ? DriveMode::kClaw : DriveMode::kCommand;
 
-  OutputTable table(output_channel_names(drive));
+  std::vector<std::string> names = {"time_s",        "claw_x_m",       "claw_y_m",      "deck_roll_deg", "deck_pitch_deg",
+                                    "deck_mu",       "probe_fx_N",     "probe_fy_N",    "heading_deg",   "castor_deg",
+                                    "pos_x_m",       "pos_y_m",        "defl_left_y_m", "defl_right_y_m", "defl_tail_y_m",
+                                    "fz_left_N",     "fz_right_N",     "fz_tail_N"};
+  if (drive == DriveMode::kCommand) names.insert(names.end(), {"rsd_cmd_vx_mps", "rsd_cmd_vy_mps"});
+  OutputTable table(names);
   std::vector<double> row;
   const double t0 = first.stamp().sim_time_s();
   const std::uint64_t step0 = first.stamp().step();
@@ -100,11 +105,7 @@ ExportSummary export_measurement(const std::string& mcap_path, const std::string
     const auto f_it = forces.find(k);
     const msg::TireForces* f = f_it == forces.end() ? nullptr : &f_it->second;
     if (f == nullptr) ++sum.missing_tire_answers;
-    auto tw = [&](std::size_t w, int what) {
-      if (f == nullptr) return kNaN;
-      const auto& x = f->wheels()[w];
-      return what == 0 ? x.fx_N() : what == 1 ? x.fy_N() : what == 2 ? x.mz_Nm() : x.deflection_y_m();
-    };
+    auto tw = [&](std::size_t w, int) { return f == nullptr ? kNaN : f->wheels()[w].deflection_y_m(); };
     const auto& wh = s.wheels();
     row = {s.stamp().sim_time_s() - t0,
            s.claw_x_m(),
@@ -123,21 +124,7 @@ ExportSummary export_measurement(const std::string& mcap_path, const std::string
            tw(2, 3),
            wh[0].fz_N(),
            wh[1].fz_N(),
-           wh[2].fz_N(),
-           s.yaw_rate_radps() * kDegPerRad,
-           s.castor_rate_radps() * kDegPerRad,
-           s.vx_mps(),
-           s.vy_mps(),
-           tw(0, 0),
-           tw(0, 1),
-           tw(1, 0),
-           tw(1, 1),
-           tw(2, 0),
-           tw(2, 1),
-           tw(2, 2),
-           wh[0].spin_radps(),
-           wh[1].spin_radps(),
-           wh[2].spin_radps()};
+           wh[2].fz_N()};
     if (drive == DriveMode::kCommand) {
       row.push_back(cmd ? (cmd->hold() || cmd->emergency_stop() ? 0.0 : cmd->carriage_vx_cmd_mps()) : 0.0);
       row.push_back(cmd ? (cmd->hold() || cmd->emergency_stop() ? 0.0 : cmd->carriage_vy_cmd_mps()) : 0.0);

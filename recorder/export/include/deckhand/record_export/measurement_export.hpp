@@ -4,11 +4,11 @@
 //
 // Rows: one per VehicleState sample of `vehicle_id` whose step is a whole multiple of the
 // output interval (the scenario's output rate unless given), time_s = sim time since the first
-// exported sample (a measurement starts at 0). Columns are those of a batch run
-// (sim_core batch output_channel_names): from VehicleState (positions, heading, castor, rates,
-// velocities, claw, probe force, deck attitude, normal loads, wheel spins, deck mu), from the
-// TireForces answer to the same step (tire forces, mz, lateral deflections) and, in command
-// drive (VehicleState.claw_drive false), the RsdCommand in force at that step. Angles in
+// exported sample (a measurement starts at 0). Columns: the channels of
+// docs/measurement_format.md (claw, deck attitude and mu, probe force, heading, castor,
+// position, lateral tire deflections, normal loads) from VehicleState and, for the
+// deflections, the TireForces answer to the same step; in command
+// drive (VehicleState.claw_drive false) also rsd_cmd_vx/vy from the RsdCommand in force. Angles in
 // degrees, castor wrapped to (-180, 180].
 // Sidecar: what produced the run, from the scenario (the recording's channel metadata
 // `scenario`, or options.scenario_path): vehicle, drive, deck_mu, castor lock, effects, tires;
