@@ -9,8 +9,9 @@ deckhand_add_executable(deckhand
     launch_command.cpp
     mcap_commands.cpp
     record_command.cpp
+    replay_command.cpp
     option_checks.cpp
     staged_outputs.cpp
-  DEPS deckhand::launch deckhand::tire_model deckhand::tire_io deckhand::tire_fit deckhand::report deckhand::sim_core deckhand::workbench_sim deckhand::workbench_report deckhand::mcap deckhand::record deckhand::record_export CLI11::CLI11 spdlog::spdlog
+  DEPS deckhand::launch deckhand::tire_model deckhand::tire_io deckhand::tire_fit deckhand::report deckhand::sim_core deckhand::workbench_sim deckhand::workbench_report deckhand::mcap deckhand::record deckhand::record_export deckhand::replay deckhand::rsd_terminal CLI11::CLI11 spdlog::spdlog
 )
 target_include_directories(deckhand PRIVATE ${PROJECT_SOURCE_DIR})

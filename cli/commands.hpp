@@ -11,5 +11,6 @@ void add_workbench_commands(CLI::App& app);  // workbench_commands.cpp: compare,
 void add_launch_command(CLI::App& app);      // launch_command.cpp: the distributed system on this host
 void add_mcap_commands(CLI::App& app);       // mcap_commands.cpp: mcap info, recover, export
 void add_record_command(CLI::App& app);      // record_command.cpp: record DDS topics into MCAP
+void add_replay_command(CLI::App& app);      // replay_command.cpp: republish a recording
 
 }  // namespace deckhand::cli

@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
   cli::add_launch_command(app);
   cli::add_mcap_commands(app);
   cli::add_record_command(app);
+  cli::add_replay_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -36,6 +36,7 @@ struct Replayer::Impl {
   std::vector<ReplayTopicCount> counts;
   std::vector<std::string> topic_names;
   std::unique_ptr<dds::Writer<msg::SimClock>> clock_writer;
+  std::unique_ptr<dds::RawReader> await_reader;
   std::uint64_t first_ns = 0, last_ns = 0;
 
   // Commands (guarded by m).
@@ -77,6 +78,18 @@ Replayer::Replayer(ReplayOptions options) {
   if (im.by_channel.empty()) {
     throw std::invalid_argument("replay: " + im.o.path + " has no channel of a contract topic selected by " +
                                 im.o.filter.describe());
+  }
+  if (!im.o.await_topic.empty()) {
+    const record::ContractTopic* at = record::find_contract_topic(im.o.await_topic);
+    if (at == nullptr || (at->topic != "deckhand/TireForces" && at->topic != "deckhand/RsdCommand")) {
+      throw std::invalid_argument("replay: --await takes deckhand/TireForces or deckhand/RsdCommand, not '" +
+                                  im.o.await_topic + "'");
+    }
+    for (const auto& t : im.topic_names) {
+      if (t == at->topic) throw std::invalid_argument("replay: --await " + t + " is also replayed (exclude it)");
+    }
+    im.await_reader = std::make_unique<dds::RawReader>(*im.participant, at->topic, at->make_raw_type(),
+                                                       dds::kRecorderReaderProfile);
   }
   if (im.o.publish_clock) im.clock_writer = std::make_unique<dds::Writer<msg::SimClock>>(*im.participant);
   paused_.store(im.o.start_paused);
@@ -249,6 +262,41 @@ ReplayReport Replayer::run(const std::atomic<bool>& stop) {
         ++im.counts[out.index].write_failures;
       }
       if (!stepped) timing.add(std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - due).count());
+      if (im.await_reader) {
+        std::optional<std::uint64_t> k;
+        if (msgv.channel->topic == kStateTopic) {
+          msg::VehicleState s;
+          if (record::decode_cdr(msgv.data, msgv.size, s)) k = s.stamp().step();
+        } else if (msgv.channel->topic == "deckhand/RsdState") {
+          msg::RsdState s;
+          if (record::decode_cdr(msgv.data, msgv.size, s)) k = s.stamp().step();
+        }
+        if (k) {
+          ++rep.answers_awaited;
+          const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                std::chrono::duration<double>(im.o.await_timeout_s));
+          bool answered = false;
+          dds::RawSample answer;
+          while (!answered && !stopping()) {
+            while (im.await_reader->take_next(answer)) {
+              msg::RsdCommand c;
+              msg::TireForces f;
+              const bool cmd = im.await_reader->topic_name() == "deckhand/RsdCommand";
+              const bool ok = cmd ? record::decode_cdr(answer.bytes.data(), answer.bytes.size(), c)
+                                  : record::decode_cdr(answer.bytes.data(), answer.bytes.size(), f);
+              if (ok && (cmd ? c.stamp().step() : f.stamp().step()) >= *k) answered = true;
+            }
+            if (answered) break;
+            if (Clock::now() >= until) {
+              ++rep.answer_timeouts;
+              break;
+            }
+            std::this_thread::sleep_for(std::chrono::microseconds(50));
+          }
+          // The wait is the consumer's time, not the replay's lateness: continue from here.
+          reanchor(msgv.log_time_ns);
+        }
+      }
       if (msgv.channel->topic == kStateTopic) {
         msg::VehicleState s;
         if (record::decode_cdr(msgv.data, msgv.size, s)) newest_step = s.stamp().step();
@@ -287,6 +335,7 @@ std::string ReplayReport::describe() const {
     if (t.write_failures) os << " (" << t.write_failures << " writes failed)";
     os << "\n";
   }
+  if (answers_awaited) os << "  lockstep: " << answers_awaited << " answers awaited, " << answer_timeouts << " timed out\n";
   if (!readers_found) os << "replay: warning: not every writer had its readers when the replay started\n";
   return os.str();
 }

@@ -14,6 +14,8 @@
 // (while paused: publish the next message now), seek(position_s), set_rate(factor),
 // request_stop(). They are queued and applied by run() between messages.
 //
+// Lockstep replay (await_topic): each frame sample waits for its answer, as in a lockstep run.
+//
 // Timing error: for every message, wall time written minus wall time due (after the write
 // call returns), in a histogram (p50, p99, max in the report).
 #pragma once
@@ -46,6 +48,11 @@ struct ReplayOptions {
   double clock_period_s = 0.01;       // replay time between SimClock samples
   int wait_readers = 0;               // before starting: wait until every writer has this many readers
   double wait_timeout_s = 10.0;
+  // Lockstep replay: after each replayed VehicleState / RsdState of step k, wait (up to
+  // await_timeout_s) for a sample of this topic (TireForces or RsdCommand) with step k, as
+  // sim_core does in lockstep: a consumer then sees every sample however slow it is. Empty: off.
+  std::string await_topic;
+  double await_timeout_s = 1.0;
 };
 
 struct ReplayTopicCount {
@@ -61,6 +68,7 @@ struct ReplayReport {
   double duration_s = 0.0;                 // of the recording (first to last message)
   std::int64_t timing_p50_ns = 0, timing_p99_ns = 0, timing_max_ns = 0;  // written - due
   bool readers_found = true;               // wait_readers was met
+  std::uint64_t answers_awaited = 0, answer_timeouts = 0;  // lockstep replay (await_topic)
   std::string describe() const;
 };
 
