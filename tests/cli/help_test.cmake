@@ -3,7 +3,7 @@ execute_process(COMMAND ${DECKHAND} --help RESULT_VARIABLE rc OUTPUT_VARIABLE ou
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "deckhand --help failed: ${rc}")
 endif()
-foreach(cmd "tire" "tire sweep" "tire step" "tire table" "tire plot" "tire export-tir" "tire rig" "tire fit" "run" "compare" "diagnose" "synth" "mcap" "mcap info" "mcap recover")
+foreach(cmd "tire" "tire sweep" "tire step" "tire table" "tire plot" "tire export-tir" "tire rig" "tire fit" "run" "compare" "diagnose" "synth" "mcap" "mcap info" "mcap recover" "mcap export" "record" "replay")
   separate_arguments(args UNIX_COMMAND "${cmd} --help")
   execute_process(COMMAND ${DECKHAND} ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
