@@ -1,2 +1,5 @@
 add_subdirectory(mcap)
 add_subdirectory(js)
+add_subdirectory(record)
+add_subdirectory(export)
+add_subdirectory(replay)
