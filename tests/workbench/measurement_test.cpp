@@ -94,6 +94,16 @@ TEST(MeasurementCsv, UnknownChannelIsIgnored) {
   EXPECT_EQ(m.channels[0].column, "probe_fx_N");
 }
 
+// What a batch or distributed run writes (deckhand run / sim_core --out) reads as a
+// measurement: its columns the workbench has no channel for (wheel spins in rad/s) are
+// ignored whatever their unit.
+TEST(MeasurementCsv, ColumnsOfUnknownChannelsAreIgnoredWhateverTheirUnit) {
+  const wb::Measurement m = wb::parse_measurement_csv(
+      "time_s,probe_fx_N,spin_left_radps,tire_state_x3\n0,1,2,3\n1,1,3,4\n", "run.csv");
+  ASSERT_EQ(m.channels.size(), 1u);
+  EXPECT_EQ(m.channels[0].column, "probe_fx_N");
+}
+
 TEST(MeasurementCsv, ErrorsNameFileLineAndColumn) {
   expect_csv_error("# c\nclaw_x_m,time_s\n0,0\n", 2, 1, "time_s");
   expect_csv_error("time_s,probe_fy_N\n0,1\n0.1,2\n0.1,3\n", 4, 1, "strictly increasing");

@@ -265,14 +265,16 @@ Measurement parse_measurement_csv(const std::string& text_in, const std::string&
           const std::size_t us = h.rfind('_');
           unit = us == std::string::npos ? std::string() : h.substr(us + 1);
           channel = us == std::string::npos ? h : h.substr(0, us);
-          if (std::find(kUnits.begin(), kUnits.end(), unit) == kUnits.end()) {
-            throw MeasurementError(file, line_no, col,
-                                   "column '" + h + "': unknown unit suffix '" + unit +
-                                       "' (expected <channel>_<unit> with unit one of m, mps, N, "
-                                       "Nm, deg, degps, rad, s)");
-          }
         }
         const ChannelInfo* info = find_channel(channel);
+        // A channel the workbench knows must carry a known unit; other columns (e.g. the
+        // wheel spins a run writes, spin_left_radps) are ignored with a warning.
+        if (info != nullptr && h != "deck_mu" && std::find(kUnits.begin(), kUnits.end(), unit) == kUnits.end()) {
+          throw MeasurementError(file, line_no, col,
+                                 "column '" + h + "': unknown unit suffix '" + unit +
+                                     "' (expected <channel>_<unit> with unit one of m, mps, N, "
+                                     "Nm, deg, degps, rad, s)");
+        }
         if (info == nullptr) {
           spdlog::warn("{}: column {} '{}': unknown channel '{}', ignored", locate(file, line_no, 0),
                        col, h, channel);

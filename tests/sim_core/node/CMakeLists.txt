@@ -17,6 +17,7 @@ deckhand_add_test(sim_core_netns_test
   DEPS deckhand::launch
   LABELS dds system
   TIMEOUT 120
+  SERIAL
 )
 target_compile_definitions(sim_core_netns_test PRIVATE DECKHAND_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
   FAST_DISCOVERY_SERVER="${NETNS_FAST_DISCOVERY_SERVER}")
