@@ -1,4 +1,4 @@
-# McCreary Airtrac 6.00-6, 8 ply: the tire tested on the rig in the thesis (reference_vehicle.yaml
+# McCreary Airtrac 6.00-6, 8 ply: the tire tested on the rig in the thesis (docs/reference_vehicle_datasheet.yaml
 # `test_tire`), data-sheet form (Deckhand tire file). Only the name, the nominal load (509 lb),
 # the test loads (351/509/591 lb = 1561/2264/2629 N) and the unloaded radius are given there; every
 # other value is an ASSUMPTION, scaled from the reference Seahawk tires (data/tires/seahawk_*.yaml)

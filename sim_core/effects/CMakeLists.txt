@@ -1,4 +1,4 @@
-# deckhand::sim_effects: the effects catalogue (physics.md section 6). One file per effect
+# deckhand::sim_effects: the effects catalogue (docs/physics.md section 6). One file per effect
 # in src/, one line per effect in src/effect_registry.cpp.
 deckhand_add_library(sim_effects
   SOURCES

@@ -1,4 +1,4 @@
-// Measurement files: reading per measurement_format.md, clear errors, writer round trip.
+// Measurement files: reading per docs/measurement_format.md, clear errors, writer round trip.
 #include <gtest/gtest.h>
 
 #include <cmath>

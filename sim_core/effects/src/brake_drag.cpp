@@ -1,4 +1,4 @@
-// Effect brake_drag (physics.md section 6): residual brake torque on the main wheels.
+// Effect brake_drag (docs/physics.md section 6): residual brake torque on the main wheels.
 #include <cmath>
 
 #include "deckhand/sim_core/effects/effect.hpp"

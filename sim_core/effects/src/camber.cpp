@@ -1,4 +1,4 @@
-// Effect camber (physics.md section 6): static camber of the main wheels and camber thrust.
+// Effect camber (docs/physics.md section 6): static camber of the main wheels and camber thrust.
 #include "deckhand/sim_core/effects/effect.hpp"
 #include "deckhand/sim_core/model/planar.hpp"
 

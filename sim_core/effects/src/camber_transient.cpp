@@ -1,4 +1,4 @@
-// Effect camber_transient (physics.md section 6): lag of the camber response.
+// Effect camber_transient (docs/physics.md section 6): lag of the camber response.
 #include "deckhand/sim_core/effects/effect.hpp"
 
 namespace deckhand::sim_core {

@@ -1,4 +1,4 @@
-// Effect castor_friction (physics.md section 6): Coulomb friction torque in the castor
+// Effect castor_friction (docs/physics.md section 6): Coulomb friction torque in the castor
 // pivot, as a Dahl friction state (model_config.hpp, CastorFrictionConfig).
 #include "deckhand/sim_core/effects/effect.hpp"
 

@@ -1,4 +1,4 @@
-// Effect deck_motion (physics.md section 6): apparent gravity and load transfer from deck roll and pitch.
+// Effect deck_motion (docs/physics.md section 6): apparent gravity and load transfer from deck roll and pitch.
 #include "deckhand/sim_core/effects/effect.hpp"
 
 namespace deckhand::sim_core {

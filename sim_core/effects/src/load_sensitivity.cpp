@@ -1,4 +1,4 @@
-// Effect load_sensitivity (physics.md section 6): slip stiffness and peak follow the normal load.
+// Effect load_sensitivity (docs/physics.md section 6): slip stiffness and peak follow the normal load.
 #include "deckhand/sim_core/effects/effect.hpp"
 
 namespace deckhand::sim_core {

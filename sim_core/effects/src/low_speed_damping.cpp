@@ -1,4 +1,4 @@
-// Effect low_speed_damping (physics.md section 6): carcass damping fading with speed.
+// Effect low_speed_damping (docs/physics.md section 6): carcass damping fading with speed.
 #include "deckhand/sim_core/effects/effect.hpp"
 
 namespace deckhand::sim_core {

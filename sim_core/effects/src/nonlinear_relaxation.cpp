@@ -1,4 +1,4 @@
-// Effect nonlinear_relaxation (physics.md section 6): relaxation length shrinking with slip.
+// Effect nonlinear_relaxation (docs/physics.md section 6): relaxation length shrinking with slip.
 #include "deckhand/sim_core/effects/effect.hpp"
 
 namespace deckhand::sim_core {

@@ -1,4 +1,4 @@
-// Effect ply_steer_conicity (physics.md section 6): lateral force at zero slip.
+// Effect ply_steer_conicity (docs/physics.md section 6): lateral force at zero slip.
 #include "deckhand/sim_core/effects/effect.hpp"
 #include "deckhand/sim_core/model/planar.hpp"
 

@@ -1,4 +1,4 @@
-// Effect rolling_resistance (physics.md section 6): rolling resistance.
+// Effect rolling_resistance (docs/physics.md section 6): rolling resistance.
 #include "deckhand/sim_core/effects/effect.hpp"
 
 namespace deckhand::sim_core {

@@ -1,4 +1,4 @@
-// Effect sensor_bias (physics.md section 6): constant offset on a named output channel.
+// Effect sensor_bias (docs/physics.md section 6): constant offset on a named output channel.
 #include "deckhand/sim_core/effects/effect.hpp"
 
 namespace deckhand::sim_core {

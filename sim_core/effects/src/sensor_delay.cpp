@@ -1,4 +1,4 @@
-// Effect sensor_delay (physics.md section 6): time shift of a named output channel.
+// Effect sensor_delay (docs/physics.md section 6): time shift of a named output channel.
 #include <algorithm>
 #include <vector>
 

@@ -1,4 +1,4 @@
-// Effect sensor_gain (physics.md section 6): scale error on a named output channel.
+// Effect sensor_gain (docs/physics.md section 6): scale error on a named output channel.
 #include "deckhand/sim_core/effects/effect.hpp"
 
 namespace deckhand::sim_core {

@@ -1,4 +1,4 @@
-// Effect turn_slip (physics.md section 6): turn-slip reduction, turn-slip force, spin moment.
+// Effect turn_slip (docs/physics.md section 6): turn-slip reduction, turn-slip force, spin moment.
 #include "deckhand/sim_core/effects/effect.hpp"
 
 namespace deckhand::sim_core {

@@ -1,6 +1,6 @@
 // The shipped reference tires data/tires/seahawk_main.tir and seahawk_tail.tir (MF 6.1,
 // generated from the YAML data sheets) reproduce the data sheet's key numbers. The expected
-// values are the data sheet's (/work/shared/spec/reference_vehicle.yaml, tires.main / tires.tail),
+// values are the data sheet's (docs/reference_vehicle_datasheet.yaml, tires.main / tires.tail),
 // typed here.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Tests of the nonlinear single-contact-point transient tire model (physics.md 4.3) around a
+// Tests of the nonlinear single-contact-point transient tire model (docs/physics.md 4.3) around a
 // test-only thesis-form Magic Formula (thesis_mf_fake.hpp). Physics is checked by independent
 // routes: analytic first-order solutions, the steady-state model itself, hand statics,
 // damped-oscillator theory and a fine RK4 integration of derivatives().

@@ -1,5 +1,5 @@
 // Test-only steady-state model: the thesis form of the Magic Formula built directly from
-// TireProperties (physics.md 4.1), so the transient-model tests do not depend on the MF
+// TireProperties (docs/physics.md 4.1), so the transient-model tests do not depend on the MF
 // engineer's implementation. D = mu Fz, B = C_F / (C D); C_Falpha(Fz) = c1 sin(2 atan(Fz/c2)),
 // C_Fkappa proportional to Fz; camber thrust as a vertical shift C_Fgamma(Fz) gamma; a simple
 // cosine weighting for combined slip; Mz = -t(alpha) Fy. Turn slip is ignored.

@@ -43,7 +43,7 @@ double GaussianNoise::next() {
 
 RigSweepPlan airtrac_rig_plan(double mu) {
   RigSweepPlan plan;
-  plan.loads_N = {1561.0, 2264.0, 2629.0};   // reference_vehicle.yaml test_tire.test_loads_N
+  plan.loads_N = {1561.0, 2264.0, 2629.0};   // docs/reference_vehicle_datasheet.yaml test_tire.test_loads_N
   plan.camber_deg = {0.0, 2.0, 4.0};          // "several camber angles" (thesis); assumed values
   plan.mu = mu;
   return plan;

@@ -1,5 +1,5 @@
 // Measurement files: a CSV of time series plus a YAML sidecar with the same stem
-// (run42.csv + run42.yaml), exactly as /work/shared/spec/measurement_format.md says.
+// (run42.csv + run42.yaml), exactly as docs/measurement_format.md says.
 //
 // CSV: UTF-8, '#' comment lines, one header line, first column time_s (strictly
 // increasing), every other column `<channel>_<unit>` with unit one of m, mps, N, Nm, deg,
@@ -16,7 +16,7 @@
 //
 // Storage: each channel is kept in its canonical unit (the one in the format's table:
 // angles in deg, angle rates in degps); `rad` columns are converted on reading. Signs and
-// frames are those of measurement_format.md (deck x forward, y starboard; body x forward,
+// frames are those of docs/measurement_format.md (deck x forward, y starboard; body x forward,
 // y right; heading and castor positive clockwise seen from above, castor wrapped to
 // (-180, 180]).
 #pragma once
@@ -54,10 +54,10 @@ struct ChannelInfo {
   std::string_view name;            // e.g. "probe_fy"
   Dimension dimension;
   std::string_view canonical_unit;  // unit the channel is stored in ("" = dimensionless)
-  bool is_input;                    // input role in measurement_format.md (drives the model)
+  bool is_input;                    // input role in docs/measurement_format.md (drives the model)
 };
 
-// The channels of measurement_format.md. nullptr if `channel` is unknown.
+// The channels of docs/measurement_format.md. nullptr if `channel` is unknown.
 const ChannelInfo* find_channel(std::string_view channel);
 const std::vector<ChannelInfo>& known_channels();
 

@@ -26,7 +26,7 @@ struct EffectInfo {
 
 // How to run the model for one evaluation.
 struct ModelSetup {
-  std::string effects;                    // physics.md section 6 switches, "+a,-b"
+  std::string effects;                    // docs/physics.md section 6 switches, "+a,-b"
   std::vector<std::tuple<std::string, std::string, double>> effect_parameters;  // (effect, parameter, value)
   std::vector<std::pair<std::string, std::string>> effect_channels;             // (effect, channel)
   std::optional<double> deck_mu;          // overrides the sidecar's deck friction

@@ -1,4 +1,4 @@
-// The tire_service process (architecture.md): the tire library behind DDS.
+// The tire_service process (README.md, "The distributed system"): the tire library behind DDS.
 //
 // Reads  deckhand/VehicleState (frame reader profile, or the lockstep profile): per vehicle
 //        (keyed by vehicle_id) the wheels' contact kinematics and tire states at step k and

@@ -20,7 +20,7 @@
 // Similarity stiffness curve: at each load, a pure-slip Magic Formula
 // Fy = D sin(C atan(B x - E (B x - atan(B x)))) + Sv, x = alpha + Sh, is fitted to the Fy
 // points with gamma = kappa = phi = 0 (Ceres auto-diff) giving C_Falpha = B C D with its
-// standard error; then C_Falpha(Fz) = c1 sin(2 atan(Fz / c2)) (physics.md 4.2) is fitted to
+// standard error; then C_Falpha(Fz) = c1 sin(2 atan(Fz / c2)) (docs/physics.md 4.2) is fitted to
 // those per-load stiffnesses, weighted by 1 / their standard error.
 // Signs: the .tir convention (ISO-W, PKY1 < 0) of MagicFormulaCoefficients; the rig data are in
 // the project's wheel frame (tire_types.hpp); the model maps between them.

@@ -36,7 +36,7 @@ struct RigNoise {
   std::uint64_t seed = 1;
 };
 
-// The thesis' rig test of the Airtrac 6.00-6 (reference_vehicle.yaml test_tire): loads
+// The thesis' rig test of the Airtrac 6.00-6 (docs/reference_vehicle_datasheet.yaml test_tire): loads
 // 1561/2264/2629 N, cambers 0/2/4 deg, alpha -15..15 deg by 1 deg, kappa -0.3..0.3 by 0.02.
 // mu: the rig surface's friction (the tire data's reference_mu).
 RigSweepPlan airtrac_rig_plan(double mu);

@@ -1,4 +1,4 @@
-// Brush / TreadSim contact-patch steady-state model (physics.md 4.5).
+// Brush / TreadSim contact-patch steady-state model (docs/physics.md 4.5).
 //
 // What: steady-state Fx, Fy, Mz from a discretised contact patch. The patch (half length a,
 // width w) is split into `rows` rows across the width, each of `elements_per_row` tread

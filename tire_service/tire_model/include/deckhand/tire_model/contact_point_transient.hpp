@@ -1,4 +1,4 @@
-// Nonlinear single-contact-point transient tire model (physics.md 4.3), valid down to
+// Nonlinear single-contact-point transient tire model (docs/physics.md 4.3), valid down to
 // standstill, wrapped around ANY SteadyStateModel.
 // Sources: Pacejka, Tire and Vehicle Dynamics, ch. 7 (single contact point model,
 // nonlinear relaxation, low-speed behaviour); Tremblay MASc thesis 2007 (relaxation length

@@ -1,4 +1,4 @@
-// Similarity Method steady-state tire model (physics.md 4.2), registry name "similarity".
+// Similarity Method steady-state tire model (docs/physics.md 4.2), registry name "similarity".
 //
 // What it is: nominal pure-slip curves Fx0, Fy0, Mz0, valid at the nominal load Fz0 and the
 // reference friction mu0 (TireProperties::reference_mu), written as functions of the

@@ -1,4 +1,4 @@
-// Smiley & Horne steady-state tire model (physics.md 4.4), registry name "smiley_horne": the
+// Smiley & Horne steady-state tire model (docs/physics.md 4.4), registry name "smiley_horne": the
 // old HeliMan baseline. Empirical aircraft-tire relations after R. F. Smiley and W. B. Horne,
 // "Mechanical properties of pneumatic tires with special reference to modern aircraft tires",
 // NASA TR R-64 (1960), in terms of tire dimensions, inflation pressure and vertical deflection.

@@ -50,7 +50,7 @@ struct TurnSlipProperties {
   double spin_relaxation_length_m = 0.0;
 };
 
-// Effects that are off by default (physics.md section 6) but belong to the tire.
+// Effects that are off by default (docs/physics.md section 6) but belong to the tire.
 struct TireEffectProperties {
   double ply_steer_rad = 0.0;                   // equivalent slip angle, reverses with rolling direction
   double conicity_force_per_Fz = 0.0;           // lateral force / Fz, independent of rolling direction

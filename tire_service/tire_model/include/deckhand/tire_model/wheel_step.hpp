@@ -71,7 +71,7 @@ ForceMoment steady_tire_force(const WheelTire& tire, const ContactKinematics& k,
 
 // One frame of one wheel (see the file comment). `state` is advanced in place (left
 // untouched for steady-state tires). With with_sensitivity, the sensitivity is taken by
-// forward differences of the same step (four more evaluations of the step), else zero.
+// central differences of the same step (eight more evaluations of the step), else zero.
 WheelAnswer step_wheel(const WheelTire& tire, TransientState& state, const ContactKinematics& kin,
                        const TransientOptions& opt, double dt_s, bool with_sensitivity);
 

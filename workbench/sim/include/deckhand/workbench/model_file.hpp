@@ -1,6 +1,6 @@
 // Model configuration files for `deckhand compare/diagnose --model <config>` (YAML):
 //
-//   effects: "+turn_slip,-nonlinear_relaxation"    # physics.md section 6, relative to the default
+//   effects: "+turn_slip,-nonlinear_relaxation"    # docs/physics.md section 6, relative to the default
 //   effect_parameters: {turn_slip: {spin_relaxation_length_m: 0.3}}
 //   effect_channels: {sensor_bias: probe_fy_N}      # measurement effects
 //   deck_mu: 0.8                                    # optional: overrides the measurement's

@@ -5,7 +5,7 @@
 //            rsd_cmd_* held, deck_roll/deck_pitch, deck_mu, brake_left/right; NaN cells
 //            skipped; a missing input is zero, deck_mu falls back to the sidecar),
 //   sidecar  vehicle, drive, initial state, castor_locked, deck_mu,
-//   setup    effect switches (physics.md section 6, relative to the default model),
+//   setup    effect switches (docs/physics.md section 6, relative to the default model),
 //            effect parameters and channels, and a deck_mu override (replaces the
 //            sidecar value and any deck_mu column),
 // integrates from t = 0 to the last sample (plus one output step, so that the linear

@@ -1,4 +1,4 @@
-// Batch runs (architecture.md: single process, no DDS, as fast as possible): a scenario
+// Batch runs (README.md, docs/coupling.md: single process, no DDS, as fast as possible): a scenario
 // plus run options -> vehicle, effects, tire models, model, CVODE -> output table and
 // run info. What `deckhand run`, the benchmarks, the tests and the workbench call.
 #pragma once

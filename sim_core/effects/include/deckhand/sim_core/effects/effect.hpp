@@ -1,5 +1,5 @@
 // Effect: one named, documented, switchable piece of physics of the effects catalogue
-// (physics.md section 6). Adding an effect = one C++ file in sim_core/effects/src/
+// (docs/physics.md section 6). Adding an effect = one C++ file in sim_core/effects/src/
 // defining a class derived from Effect and a `const Effect& <name>_effect()` accessor,
 // plus one line in effect_registry.cpp's table. docs: "How to add an effect".
 //

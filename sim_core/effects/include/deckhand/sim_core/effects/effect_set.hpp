@@ -2,7 +2,7 @@
 // Starts from the default model (each effect's default_on()), with the values of the
 // tire-data parameters from the loaded tires and the others from the vehicle file's
 // effects block where it gives them; switches are applied with the
-// syntax of physics.md section 6: "+turn_slip,-castor_friction" (relative to the default).
+// syntax of docs/physics.md section 6: "+turn_slip,-castor_friction" (relative to the default).
 // It is the LoadHook of the vehicle model for the effects that add loads.
 #pragma once
 

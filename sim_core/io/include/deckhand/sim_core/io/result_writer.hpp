@@ -1,4 +1,4 @@
-// Writes a run as a measurement file pair (measurement_format.md): <stem>.csv with the
+// Writes a run as a measurement file pair (docs/measurement_format.md): <stem>.csv with the
 // output table (time_s first, `<channel>_<unit>` columns, full double precision) and the
 // YAML sidecar <stem>.yaml (vehicle, drive, initial, deck_mu, castor_locked, inputs, and
 // what produced it: the effects in the model with their parameters, the tire models, the

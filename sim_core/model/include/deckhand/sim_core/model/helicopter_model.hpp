@@ -1,9 +1,9 @@
 // HelicopterModel: planar dynamics of a helicopter on a ship deck held by the RSD claw
-// (physics.md sections 2 and 5; Tremblay 2007, ch. 3, after the HeliMan model of Linn
+// (docs/physics.md sections 2 and 5; Tremblay 2007, ch. 3, after the HeliMan model of Linn
 // and Langlois). A const object: parameters, tire models and inputs are fixed at
 // construction; derivatives() is a pure function of (t, x) that does not allocate.
 //
-// Frames (style.md 6): deck D and body B, both x forward, y starboard, z down; heading psi
+// Frames (docs/conventions.md): deck D and body B, both x forward, y starboard, z down; heading psi
 // turns B from D (nose to starboard > 0). Wheel frames W per tire_types.hpp; the main
 // wheels' W axes are the body axes; the tail wheel's W is turned by the castor angle
 // theta_c (0 = trailing aft, its contact point a trail e behind the pivot).

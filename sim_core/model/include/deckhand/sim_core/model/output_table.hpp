@@ -1,5 +1,5 @@
 // OutputTable: a run's output channels sampled at the output times, column-wise.
-// Column names follow measurement_format.md (`<channel>_<unit>`); column 0 is time_s.
+// Column names follow docs/measurement_format.md (`<channel>_<unit>`); column 0 is time_s.
 #pragma once
 
 #include <string>

@@ -1,5 +1,5 @@
 // Layout of the helicopter-on-deck state vector (one vector for CVODE, section 5 of
-// physics.md). Positions and velocities of the CG are over the deck, in deck axes D.
+// docs/physics.md). Positions and velocities of the CG are over the deck, in deck axes D.
 // States that a configuration does not use keep a zero derivative (locked castor: the
 // fork angle and rate stay at 0; claw drive: the RSD carriage states stay constant), so
 // one layout serves every run; HelicopterModel::active_states() says which are in use

@@ -1,4 +1,4 @@
-// The sim_core process (architecture.md, docs/dds_contract.md): the vehicle, deck, castor, RSD
+// The sim_core process (README.md, docs/dds_contract.md): the vehicle, deck, castor, RSD
 // carriage and claw, frame-coupled to the tires of a tire_service over DDS.
 //
 // Writes deckhand/VehicleState every frame (the step's start state: pose, rates, per wheel the
