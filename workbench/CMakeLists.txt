@@ -5,6 +5,8 @@ find_package(Threads REQUIRED)
 deckhand_add_library(workbench
   SOURCES
     src/measurement.cpp
+    src/angles.cpp
+    src/input_smoother.cpp
     src/resample.cpp
     src/metrics.cpp
     src/phases.cpp

@@ -7,6 +7,7 @@ deckhand_add_test(workbench_test
     diagnose_test.cpp
     compare_test.cpp
     study_test.cpp
+    input_smoother_test.cpp
   DEPS deckhand::workbench deckhand::config
   LABELS workbench
 )

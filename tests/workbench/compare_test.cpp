@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "deckhand/workbench/angles.hpp"
 #include "deckhand/workbench/compare.hpp"
 #include "deckhand/workbench/json_output.hpp"
 
@@ -80,4 +81,76 @@ TEST(Compare, WeightedResidualLinesUpWithTheBaselineErrors) {
   short_run.time_s.resize(500);
   for (auto& [k, v] : short_run.channels) v.resize(500);
   EXPECT_FALSE(wb::weighted_residual(layout, f.m, short_run, res));
+}
+
+namespace {
+// A castor swinging through 180 deg: 170 -> 190 deg over 10 s, logged wrapped to (-180, 180].
+struct WrapFixture {
+  wb::Measurement m;
+  wb::ModelRun run;
+  explicit WrapFixture(double offset_deg, bool model_wrapped) {
+    wb::Channel claw_x{"claw_x_m", "claw_x", "m", {}}, claw_y{"claw_y_m", "claw_y", "m", {}};
+    wb::Channel castor{"castor_deg", "castor", "deg", {}};
+    for (int i = 0; i < 100; ++i) {
+      const double t = 0.1 * i + 0.03;
+      m.time_s.push_back(t);
+      claw_x.values.push_back(0.0);
+      claw_y.values.push_back(0.0);
+      castor.values.push_back(wb::wrap_deg(170.0 + 2.0 * t));
+    }
+    m.channels = {claw_x, claw_y, castor};
+    m.sidecar.inputs = {"claw_x_m", "claw_y_m"};
+    m.sidecar.noise["castor_deg"] = 0.05;
+    for (int i = 0; i <= 1000; ++i) {
+      const double t = 0.01 * i;
+      run.time_s.push_back(t);
+      const double c = 170.0 + 2.0 * t + offset_deg;
+      run.channels["castor_deg"].push_back(model_wrapped ? wb::wrap_deg(c) : c);
+    }
+  }
+};
+}  // namespace
+
+TEST(Compare, AngleThroughTheWrapHasNoErrorWhenModelAndDataAgree) {
+  for (const bool wrapped : {false, true}) {
+    SCOPED_TRACE(wrapped ? "model wrapped" : "model continuous");
+    WrapFixture f(0.0, wrapped);
+    const auto r = wb::compare(f.m, f.run);
+    ASSERT_EQ(r.channels.size(), 1u);
+    const auto& c = r.channels[0];
+    EXPECT_EQ(c.metrics.samples, 100u);
+    EXPECT_LT(c.metrics.max_abs_error, 1e-9);  // linear in time: resampling is exact
+    EXPECT_LT(c.metrics.rms, 1e-9);
+    const auto layout = wb::residual_layout(f.m, r);
+    Eigen::VectorXd res;
+    ASSERT_TRUE(wb::weighted_residual(layout, f.m, f.run, res));
+    EXPECT_LT(res.cwiseAbs().maxCoeff(), 1e-6);
+  }
+}
+
+TEST(Compare, AngleOffsetThroughTheWrapIsThatOffset) {
+  WrapFixture f(2.5, true);
+  const auto r = wb::compare(f.m, f.run);
+  const auto& m = r.channels.at(0).metrics;
+  EXPECT_NEAR(m.bias, 2.5, 1e-9);
+  EXPECT_NEAR(m.rms, 2.5, 1e-9);
+  EXPECT_NEAR(m.max_abs_error, 2.5, 1e-9);
+  const auto layout = wb::residual_layout(f.m, r);
+  Eigen::VectorXd res;
+  ASSERT_TRUE(wb::weighted_residual(layout, f.m, f.run, res));
+  for (Eigen::Index i = 0; i < res.size(); ++i) EXPECT_NEAR(res(i), 2.5 / 0.05, 1e-6);
+}
+
+TEST(Angles, WrapAndUnwrap) {
+  EXPECT_DOUBLE_EQ(wb::wrap_deg(180.0), 180.0);
+  EXPECT_DOUBLE_EQ(wb::wrap_deg(-180.0), 180.0);
+  EXPECT_DOUBLE_EQ(wb::wrap_deg(190.0), -170.0);
+  EXPECT_DOUBLE_EQ(wb::wrap_deg(-540.0 + 1.0), -179.0);
+  const auto u = wb::unwrap_deg({170.0, 179.0, NAN, -175.0, -170.0});
+  EXPECT_DOUBLE_EQ(u[3], 185.0);
+  EXPECT_DOUBLE_EQ(u[4], 190.0);
+  EXPECT_TRUE(std::isnan(u[2]));
+  EXPECT_TRUE(wb::is_angle_column("castor_deg"));
+  EXPECT_TRUE(wb::is_angle_column("heading_deg"));
+  EXPECT_FALSE(wb::is_angle_column("probe_fy_N"));
 }

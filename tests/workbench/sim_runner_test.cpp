@@ -211,3 +211,67 @@ TEST(ModelFile, RoundTripsEffectsParametersChannelsAndDeckMu) {
   EXPECT_DOUBLE_EQ(relax, 0.25);
   fs::remove(p);
 }
+
+TEST(SimRunner, NoisyClawInputsAreSmoothedSoThatAPerfectModelReachesTheNoiseFloor) {
+  // The claw position logged with 0.2 mm of noise (the truth had the clean path). Driven by
+  // the raw samples, the claw damper turns the noise into kN of probe force; smoothed with
+  // the declared sigma, every channel is back at its noise floor.
+  wb::SynthConfig c = short_config();
+  c.input_noise = {{"claw_x_m", 2e-4}, {"claw_y_m", 2e-4}};
+  // A 150 N load cell (the format's example sidecar). With a 60 N one the claw sensor is the
+  // noisier of the two in the claw-probe band (k = 2e6 N/m: 0.02 mm is 40 N) and smoothing
+  // the input alone reaches ~1.5 x on probe_fy (docs/workbench.md).
+  c.noise["probe_fx_N"] = 150.0;
+  c.noise["probe_fy_N"] = 150.0;
+  c.deck_heel_deg = 0.5;
+  const wb::SynthResult s = wb::synthesize(c);
+  ASSERT_EQ(s.measurement.noise_sigma("claw_x_m").value_or(0.0), 2e-4);
+  const wb::SimRunner runner;
+  const auto smoothing = runner.input_smoothing(s.measurement);
+  ASSERT_EQ(smoothing.size(), 2u);
+  const wb::CompareResult r = wb::compare(s.measurement, runner.run(s.measurement, {}));
+  ASSERT_EQ(r.channels.size(), 6u);
+  for (const auto& ch : r.channels) {
+    std::printf("[noisy inputs] %-12s RMS/noise %.3f\n", ch.column.c_str(), *ch.metrics.rms_over_noise);
+    // 1.0-1.3 x the noise floor (the lower bound less the sampling spread of RMS/sigma,
+    // 1/sqrt(2 n) ~ 0.05 for n ~ 175, two standard errors).
+    EXPECT_GE(*ch.metrics.rms_over_noise, 0.9) << ch.column;
+    EXPECT_LE(*ch.metrics.rms_over_noise, 1.3) << ch.column;
+  }
+  // The same file driven by the raw samples: the probe forces are far above the noise (the
+  // test would notice the smoothing missing).
+  wb::SimRunnerOptions raw;
+  raw.smooth_noisy_inputs = false;
+  const wb::SimRunner raw_runner(raw);
+  const wb::CompareResult rr = wb::compare(s.measurement, raw_runner.run(s.measurement, {}));
+  EXPECT_GT(*channel(rr, "probe_fy_N")->metrics.rms_over_noise, 3.0);
+}
+
+TEST(Synth, InputNoiseHeelAndHeadingWrapAreWhatWasAskedFor) {
+  wb::SynthConfig c = short_config();
+  const wb::SynthResult clean = wb::synthesize(c);
+  c.input_noise = {{"claw_y_m", 1e-3}};
+  c.deck_heel_deg = 1.5;
+  c.wrap_heading = true;
+  const wb::SynthResult s = wb::synthesize(c);
+  const auto& y0 = clean.measurement.find("claw_y_m")->values;
+  const auto& y1 = s.measurement.find("claw_y_m")->values;
+  double ss = 0.0;
+  for (std::size_t i = 0; i < y0.size(); ++i) ss += (y1[i] - y0[i]) * (y1[i] - y0[i]);
+  EXPECT_NEAR(std::sqrt(ss / static_cast<double>(y0.size())), 1e-3, 1e-4);
+  EXPECT_EQ(s.measurement.noise_sigma("claw_y_m").value_or(0.0), 1e-3);
+  for (std::size_t i = 0; i < y0.size(); ++i) {
+    EXPECT_NEAR(s.measurement.find("deck_roll_deg")->values[i], clean.measurement.find("deck_roll_deg")->values[i] + 1.5, 1e-12);
+  }
+  for (double h : s.measurement.find("heading_deg")->values) {
+    if (std::isfinite(h)) {
+      EXPECT_GT(h, -180.0);
+      EXPECT_LE(h, 180.0);
+    }
+  }
+  EXPECT_NE(s.answer_key_yaml.find("deck_heel_deg: 1.5"), std::string::npos);
+  EXPECT_EQ(s.measurement.sidecar.notes.find("heel"), std::string::npos);  // the answer stays out of the sidecar
+  wb::SynthConfig bad = short_config();
+  bad.input_noise = {{"probe_fy_N", 10.0}};
+  EXPECT_THROW(wb::synthesize(bad), std::invalid_argument);
+}

@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "deckhand/workbench/angles.hpp"
 #include "deckhand/workbench/resample.hpp"
 
 namespace deckhand::workbench {
@@ -18,7 +19,8 @@ std::vector<double> model_at(const ModelRun& run, const std::string& column, con
   if (it->second.size() != run.time_s.size()) {
     throw std::invalid_argument("model run: channel '" + column + "' length differs from time_s");
   }
-  return resample_linear(TimeSeries{run.time_s, it->second}, t);
+  const TimeSeries series{run.time_s, it->second};
+  return is_angle_column(column) ? resample_angle_deg(series, t) : resample_linear(series, t);
 }
 
 // Model kinematics if the model has them, else the measured channel, else empty.
@@ -51,8 +53,13 @@ CompareResult compare(const Measurement& measured, const ModelRun& model, const 
     cc.measured = c->values;
     cc.model = std::move(y_model);
     cc.error.resize(cc.measured.size());
+    const bool angle = is_angle_column(c->column);
     for (std::size_t i = 0; i < cc.error.size(); ++i) {
-      cc.error[i] = (std::isfinite(cc.model[i]) && std::isfinite(cc.measured[i])) ? cc.model[i] - cc.measured[i] : kNaN;
+      const bool both = std::isfinite(cc.model[i]) && std::isfinite(cc.measured[i]);
+      // An angle's error on the circle; the measured value is moved onto the model's branch
+      // (by whole turns) so that metrics and plots see the same difference.
+      if (both && angle) cc.measured[i] = cc.model[i] - wrap_deg(cc.model[i] - cc.measured[i]);
+      cc.error[i] = both ? cc.model[i] - cc.measured[i] : kNaN;
       if (std::isfinite(cc.measured[i]) && !std::isfinite(cc.model[i])) {
         if (cc.model_missing++ == 0) cc.first_missing_s = measured.time_s[i];
       }
@@ -129,7 +136,9 @@ bool weighted_residual(const ResidualLayout& layout, const Measurement& measured
   r.resize(static_cast<Eigen::Index>(layout.entries.size()));
   std::vector<std::vector<double>> model(layout.columns.size());
   std::vector<const Channel*> meas(layout.columns.size(), nullptr);
+  std::vector<bool> circular(layout.columns.size(), false);
   for (std::size_t c = 0; c < layout.columns.size(); ++c) {
+    circular[c] = is_angle_column(layout.columns[c]);
     model[c] = model_at(run, layout.columns[c], measured.time_s);
     meas[c] = measured.find(layout.columns[c]);
     if (meas[c] == nullptr) return false;
@@ -139,7 +148,8 @@ bool weighted_residual(const ResidualLayout& layout, const Measurement& measured
     if (model[en.channel].empty()) return false;
     const double ym = model[en.channel][en.sample];
     if (!std::isfinite(ym)) return false;
-    r(static_cast<Eigen::Index>(e)) = (ym - meas[en.channel]->values[en.sample]) / en.sigma;
+    const double d = ym - meas[en.channel]->values[en.sample];
+    r(static_cast<Eigen::Index>(e)) = (circular[en.channel] ? wrap_deg(d) : d) / en.sigma;
   }
   return true;
 }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "deckhand/workbench/angles.hpp"
+
 namespace deckhand::workbench {
 
 std::vector<double> resample_linear(const TimeSeries& model, const std::vector<double>& query_s,
@@ -40,6 +42,11 @@ std::vector<double> resample_linear(const TimeSeries& model, const std::vector<d
     out[q] = (1.0 - w) * y[lo] + w * y[hi];
   }
   return out;
+}
+
+std::vector<double> resample_angle_deg(const TimeSeries& model, const std::vector<double>& query_s,
+                                       double max_gap_s) {
+  return resample_linear(TimeSeries{model.time_s, unwrap_deg(model.values)}, query_s, max_gap_s);
 }
 
 }  // namespace deckhand::workbench

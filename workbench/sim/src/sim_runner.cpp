@@ -12,6 +12,8 @@
 #include "deckhand/sim_core/io/vehicle_file.hpp"
 #include "deckhand/tire_io/tire_loader.hpp"
 #include "deckhand/tire_model/wheel_models.hpp"
+#include "deckhand/workbench/angles.hpp"
+#include "deckhand/workbench/input_smoother.hpp"
 
 namespace deckhand::workbench {
 
@@ -62,20 +64,14 @@ std::string join_switches(const std::vector<Switch>& sw) {
   return s;
 }
 
-// A sampled input column as a time series (NaN cells skipped); empty if absent.
-sim_core::TimeSeries input_series(const Measurement& m, const std::string& column,
-                                  sim_core::TimeSeries::Interpolation interp) {
-  const Channel* c = m.find(column);
-  if (c == nullptr) return {};
-  std::vector<double> t, v;
+// The finite samples of a column (NaN cells skipped).
+void finite_samples(const Measurement& m, const Channel& c, std::vector<double>& t, std::vector<double>& v) {
   for (std::size_t i = 0; i < m.time_s.size(); ++i) {
-    if (std::isfinite(c->values[i])) {
+    if (std::isfinite(c.values[i])) {
       t.push_back(m.time_s[i]);
-      v.push_back(c->values[i]);
+      v.push_back(c.values[i]);
     }
   }
-  if (t.empty()) return {};
-  return sim_core::TimeSeries(std::move(t), std::move(v), interp);
 }
 
 // Cheap fingerprint of a measurement's inputs (cache key; guards against reuse of an address).
@@ -125,6 +121,60 @@ std::string measurement_switches(const ModelSetup& setup) {
     if (is_measurement_effect(w.effect)) keep.push_back(w);
   }
   return join_switches(keep);
+}
+
+struct SimRunner::Smoothed {
+  std::vector<double> time_s;
+  SmoothedInput result;
+  InputSmoothing info;
+};
+
+// A sampled input column as a time series (NaN cells skipped), smoothed if it is linear
+// and has a declared noise; empty if absent.
+sim_core::TimeSeries SimRunner::input_series(const Measurement& m, const std::string& column,
+                                             sim_core::TimeSeries::Interpolation interp) const {
+  const Channel* c = m.find(column);
+  if (c == nullptr) return {};
+  const auto sigma = m.noise_sigma(column);
+  if (!(options_.smooth_noisy_inputs && sigma && interp == sim_core::TimeSeries::Interpolation::kLinear)) {
+    std::vector<double> t, v;
+    finite_samples(m, *c, t, v);
+    if (t.empty()) return {};
+    return sim_core::TimeSeries(std::move(t), std::move(v), interp);
+  }
+  const std::string key = fingerprint(m) + '#' + column;
+  std::shared_ptr<const Smoothed> sm;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (auto it = smoothed_.find(key); it != smoothed_.end()) sm = it->second;
+  }
+  if (!sm) {
+    auto s = std::make_shared<Smoothed>();
+    std::vector<double> v;
+    finite_samples(m, *c, s->time_s, v);
+    if (s->time_s.empty()) return {};
+    if (s->time_s.size() < 3) {
+      s->result.values = v;
+    } else {
+      s->result = smooth_input(s->time_s, v, *sigma);
+    }
+    s->info = {column, *sigma, s->result.jerk_psd, s->result.residual_rms};
+    std::lock_guard<std::mutex> lock(mutex_);
+    sm = smoothed_.emplace(key, std::move(s)).first->second;
+  }
+  return sim_core::TimeSeries(sm->time_s, sm->result.values, interp);
+}
+
+std::vector<InputSmoothing> SimRunner::input_smoothing(const Measurement& m) const {
+  std::vector<InputSmoothing> out;
+  for (const auto& col : m.sidecar.inputs) {
+    if (col.rfind("rsd_cmd", 0) == 0) continue;  // held commands are not smoothed
+    if (!options_.smooth_noisy_inputs || !m.noise_sigma(col)) continue;
+    (void)input_series(m, col, sim_core::TimeSeries::Interpolation::kLinear);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (auto it = smoothed_.find(fingerprint(m) + '#' + col); it != smoothed_.end()) out.push_back(it->second->info);
+  }
+  return out;
 }
 
 SimRunner::SimRunner(SimRunnerOptions options) : options_(std::move(options)) {}
@@ -244,6 +294,10 @@ sim_core::OutputTable SimRunner::physical_run(const Measurement& m, const ModelS
 ModelRun SimRunner::run(const Measurement& m, const ModelSetup& setup) const {
   const ModelSetup physical = physical_part(setup);
   sim_core::OutputTable table = physical_run(m, physical);
+  // Angles continuous (a wrapped castor would make a delay interpolate across the wrap).
+  for (std::size_t i = 0; i < table.names().size(); ++i) {
+    if (is_angle_column(table.names()[i])) table.column(i) = unwrap_deg(std::move(table.column(i)));
+  }
   const Vehicle& v = vehicle_for(m);
   sim_core::EffectSet all(v.params);
   all.apply_switches(setup.effects);

@@ -136,6 +136,16 @@ void check_config(const SynthConfig& c) {
                                                               : Quantity::kNoiseSpeed_mps;
     require(q, sigma, "noise of " + col + (sigma == 0.0 ? " (0 only with the noise kept out of the sidecar)" : ""));
   }
+  for (const auto& [col, sigma] : c.input_noise) {
+    const ChannelInfo* info = channel_of(col);
+    if (info == nullptr || !info->is_input) throw std::invalid_argument("synth: input noise: '" + col + "' is not an input column");
+    const Quantity q = info->dimension == Dimension::Angle    ? Quantity::kNoiseAngle_deg
+                       : info->dimension == Dimension::Length ? Quantity::kNoiseLength_m
+                       : info->dimension == Dimension::Torque ? Quantity::kNoiseTorque_Nm
+                                                              : Quantity::kNoiseSpeed_mps;
+    require(q, sigma, "input noise of " + col);
+  }
+  require(Quantity::kDeckAngle_deg, c.deck_heel_deg, "deck heel");
   for (const auto& [col, b] : c.bias) {
     const ChannelInfo* info = channel_of(col);
     if (info == nullptr) throw std::invalid_argument("synth: bias: unknown channel column '" + col + "'");
@@ -247,7 +257,8 @@ SynthResult synthesize(const SynthConfig& cfg) {
     input_column("rsd_cmd_vx_mps", [](const In& s) { return s.rsd_cmd_D.x; });
     input_column("rsd_cmd_vy_mps", [](const In& s) { return s.rsd_cmd_D.y; });
   }
-  input_column("deck_roll_deg", [](const In& s) { return s.deck_roll_rad * kDegPerRad; });
+  const double heel = cfg.deck_heel_deg;
+  input_column("deck_roll_deg", [heel](const In& s) { return s.deck_roll_rad * kDegPerRad + heel; });
   input_column("deck_pitch_deg", [](const In& s) { return s.deck_pitch_rad * kDegPerRad; });
   if (signal_varies(stated.inputs.mu)) {
     input_column("deck_mu", [](const In& s) { return s.mu; });
@@ -305,9 +316,20 @@ SynthResult synthesize(const SynthConfig& cfg) {
       while (j < t_out.size() && t_out[j] < t[i] - kSameTime_s) ++j;
       if (j == t_out.size() || std::abs(t_out[j] - t[i]) > kSameTime_s) continue;  // an input-only row
       v[i] = interp(tt, y, t[i]) + b + sigma * rng();
-      if (col == "castor_deg") v[i] = wrap180(v[i]);
+      if (col == "castor_deg" || (col == "heading_deg" && cfg.wrap_heading)) v[i] = wrap180(v[i]);
     }
     add_channel(col, std::move(v), false);
+    if (cfg.noise_in_sidecar) side.noise[col] = sigma;
+  }
+  // Noise on the logged inputs (after the truth run, which had the clean ones).
+  for (const auto& [col, sigma] : cfg.input_noise) {
+    Channel* c = m.find(col);
+    if (c == nullptr || !m.is_input(col)) {
+      throw std::invalid_argument("synth: input noise on '" + col + "', which this scenario does not log as an input");
+    }
+    for (double& v : c->values) {
+      if (std::isfinite(v)) v += sigma * rng();
+    }
     if (cfg.noise_in_sidecar) side.noise[col] = sigma;
   }
   side.notes = "synthetic measurement (deckhand synth) from scenario " + sc.name + ", seed " +
@@ -360,7 +382,15 @@ SynthResult synthesize(const SynthConfig& cfg) {
   for (std::size_t i = 0; i < cfg.gaps.size(); ++i) {
     key << (i ? ", " : "") << "[" << yaml_number(cfg.gaps[i].first) << ", " << yaml_number(cfg.gaps[i].second) << "]";
   }
-  key << "]\nnoise: {";
+  key << "]\ndeck_heel_deg: " << yaml_number(cfg.deck_heel_deg) << "\ninput_noise: {";
+  {
+    bool first_in = true;
+    for (const auto& [col, sigma] : cfg.input_noise) {
+      key << (first_in ? "" : ", ") << col << ": " << yaml_number(sigma);
+      first_in = false;
+    }
+  }
+  key << "}\nnoise: {";
   bool first = true;
   for (const auto& col : cfg.outputs) {
     key << (first ? "" : ", ") << col << ": "

@@ -8,6 +8,9 @@
 // The worst windows use the per-sample energy density sum_c (e_c / s_c)^2, with s_c the
 // channel's noise sigma from the sidecar, else its RMS error (so each channel weighs
 // about equally when the noise is unknown).
+// Angle channels (angles.hpp: heading, castor, deck attitude) are resampled on the unwrapped
+// model angle and their error is the difference wrapped to (-180, 180]; in
+// ChannelComparison::measured such a value is moved by whole turns onto the model's branch.
 #pragma once
 
 #include <Eigen/Dense>
@@ -33,7 +36,7 @@ struct ModelRun {
 struct ChannelComparison {
   std::string column;
   std::string unit;
-  std::vector<double> measured;       // at the measurement times (NaN = not measured)
+  std::vector<double> measured;       // at the measurement times (NaN = not measured; angles on the model's branch)
   std::vector<double> model;          // resampled (NaN = outside the model's range / gap)
   std::vector<double> error;          // model - measured (NaN where either is missing)
   ChannelMetrics metrics;

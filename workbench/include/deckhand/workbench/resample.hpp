@@ -22,4 +22,10 @@ struct TimeSeries {
 std::vector<double> resample_linear(const TimeSeries& model, const std::vector<double>& query_s,
                                     double max_gap_s = std::numeric_limits<double>::infinity());
 
+// The same for an angle in degrees (angles.hpp): the model series is unwrapped first, so
+// that a wrap from +180 to -180 between two samples is not interpolated straight across;
+// the result is on the unwrapped branch (compare takes the error on the circle).
+std::vector<double> resample_angle_deg(const TimeSeries& model, const std::vector<double>& query_s,
+                                       double max_gap_s = std::numeric_limits<double>::infinity());
+
 }  // namespace deckhand::workbench

@@ -3,7 +3,10 @@
 // run(measurement, setup) builds a sim_core Scenario from the measurement itself:
 //   inputs   the measurement's input columns as time series (claw_x/claw_y linear,
 //            rsd_cmd_* held, deck_roll/deck_pitch, deck_mu, brake_left/right; NaN cells
-//            skipped; a missing input is zero, deck_mu falls back to the sidecar),
+//            skipped; a missing input is zero, deck_mu falls back to the sidecar); a
+//            linearly interpolated input with a declared noise sigma (sidecar `noise`) is
+//            smoothed first (input_smoother.hpp: RTS smoother with that sigma), so that the
+//            model is not driven by sensor noise,
 //   sidecar  vehicle, drive, initial state, castor_locked, deck_mu,
 //   setup    effect switches (physics.md section 6, relative to the default model),
 //            effect parameters and channels, and a deck_mu override (replaces the
@@ -14,7 +17,8 @@
 // Measurement effects (acts_on_channel: bias, gain, delay) change only the finished
 // output table, so the runner caches the physical run (keyed by everything but the
 // measurement effects) and applies those effects with sim_core's EffectSet on a copy:
-// screening sensor_bias on twenty channels costs one simulation. Thread-safe.
+// screening sensor_bias on twenty channels costs one simulation. Angle columns of the run
+// (heading_deg, castor_deg) are unwrapped (continuous) before those effects. Thread-safe.
 #pragma once
 
 #include <cstddef>
@@ -41,6 +45,15 @@ struct SimRunnerOptions {
   // equal to the synthetic truth's, which is sampled from the same grid).
   double output_rate_hz = 200.0;
   std::size_t cache_entries = 64;             // physical runs kept for the measurement effects
+  bool smooth_noisy_inputs = true;            // false: drive the model with the raw samples
+};
+
+// How one input column was smoothed (for progress lines and reports).
+struct InputSmoothing {
+  std::string column;
+  double sigma = 0.0;          // declared noise
+  double jerk_psd = 0.0;       // maximum-likelihood q of the smoother
+  double residual_rms = 0.0;   // RMS of raw - smoothed
 };
 
 class SimRunner final : public ModelRunner {
@@ -58,15 +71,23 @@ class SimRunner final : public ModelRunner {
 
   std::size_t simulations() const;            // physical runs done so far (cache misses)
 
+  // The inputs of `m` that are smoothed before they drive the model (empty if none or if
+  // options.smooth_noisy_inputs is off).
+  std::vector<InputSmoothing> input_smoothing(const Measurement& m) const;
+
  private:
   struct Vehicle;
   const Vehicle& vehicle_for(const Measurement& m) const;
   sim_core::OutputTable physical_run(const Measurement& m, const ModelSetup& physical) const;
+  sim_core::TimeSeries input_series(const Measurement& m, const std::string& column,
+                                    sim_core::TimeSeries::Interpolation interp) const;
+  struct Smoothed;
 
   SimRunnerOptions options_;
   mutable std::mutex mutex_;
   mutable std::map<std::string, std::shared_ptr<const Vehicle>> vehicles_;     // by resolved path
   mutable std::map<std::string, sim_core::OutputTable> cache_;
+  mutable std::map<std::string, std::shared_ptr<const Smoothed>> smoothed_;   // by measurement + column
   mutable std::vector<std::string> cache_order_;
   mutable std::size_t simulations_ = 0;
 };

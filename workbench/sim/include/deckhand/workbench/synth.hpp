@@ -20,6 +20,10 @@
 // from the scenario's input schedule at the sample times, without noise (claw, RSD
 // command, deck roll/pitch, deck_mu if it varies, brakes if used). Noise: y + b + sigma n,
 // n standard normal (Box-Muller on a 64-bit Mersenne Twister: deterministic per seed).
+// Sensor models of a real trial file, each optional: noise on the logged inputs (the truth
+// is driven by the clean inputs, the file gets them with noise, the sidecar states the
+// sigma), a small constant deck heel (added to the deck roll the truth feels and the file
+// logs), heading wrapped to (-180, 180] like the castor, jitter and gaps (above).
 #pragma once
 
 #include <map>
@@ -57,6 +61,9 @@ struct SynthConfig {
   std::vector<std::string> outputs = {"probe_fx_N", "probe_fy_N", "heading_deg", "castor_deg", "pos_x_m", "pos_y_m"};
   std::map<std::string, double> noise;          // column -> sigma (default by dimension)
   std::map<std::string, double> bias;           // column -> constant offset (hidden)
+  std::map<std::string, double> input_noise;    // input column -> sigma (e.g. claw_x_m: 2e-4)
+  double deck_heel_deg = 0.0;                   // constant deck roll offset (truth and file)
+  bool wrap_heading = false;                    // log heading wrapped to (-180, 180]
   bool noise_in_sidecar = true;                 // state the sigmas in the sidecar (a known logger)
   unsigned long long seed = 1;
 };
