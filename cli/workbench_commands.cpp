@@ -98,6 +98,7 @@ struct ModelArgs {
   int threads = 0;
   int max_iterations = 6;
   bool quiet = false;
+  bool raw_inputs = false;
 };
 
 void add_model_options(CLI::App* cmd, ModelArgs& a) {
@@ -116,6 +117,8 @@ void add_model_options(CLI::App* cmd, ModelArgs& a) {
   cmd->add_option("--max-iterations", a.max_iterations, "Levenberg-Marquardt iterations per fit")
       ->check(CLI::Range(1, kMaxIterations));
   cmd->add_flag("-q,--quiet", a.quiet, "No progress messages on stderr");
+  cmd->add_flag("--raw-inputs", a.raw_inputs,
+                "Drive the model with the raw input samples (default: inputs with a declared noise are smoothed)");
 }
 
 void progress(const ModelArgs& a, const std::string& msg) {
@@ -143,6 +146,7 @@ wb::ModelFile model_from(const ModelArgs& a) {
   if (!a.tire_model.empty()) mf.runner.tire_model = a.tire_model;
   if (a.steady) mf.runner.transient = false;
   if (a.rtol > 0.0) mf.runner.integrator.rtol = a.rtol;
+  if (a.raw_inputs) mf.runner.smooth_noisy_inputs = false;
   return mf;
 }
 
@@ -157,6 +161,14 @@ std::string fmt(double v, int prec = 3) {
   std::ostringstream os;
   os << std::setprecision(prec) << v;
   return os.str();
+}
+
+// Says which inputs are smoothed before they drive the model (and with which noise).
+void report_smoothing(const ModelArgs& a, const wb::SimRunner& runner, const wb::Measurement& m) {
+  for (const auto& s : runner.input_smoothing(m)) {
+    progress(a, "input " + s.column + " smoothed with its declared noise " + fmt(s.sigma, 3) + " (residual RMS " +
+                    fmt(s.residual_rms, 3) + "; --raw-inputs to drive the model with the raw samples)");
+  }
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -190,6 +202,7 @@ void run_compare(const CompareArgs& a) {
   const wb::Measurement m = wb::read_measurement(a.measurement);
   const wb::ModelFile mf = model_from(a.model);
   const wb::SimRunner runner(mf.runner);
+  report_smoothing(a.model, runner, m);
   progress(a.model, "running the model on " + a.measurement + " (" + fmt(m.time_s.back(), 4) + " s)");
   const wb::CompareResult base = wb::compare(m, runner.run(m, mf.setup));
   require_trustworthy(base, "compare: the baseline comparison of " + a.measurement);
@@ -204,13 +217,16 @@ void run_compare(const CompareArgs& a) {
   wb::ModelSetup setup = mf.setup;
   const std::vector<wb::Measurement> ms = {m};
   for (const auto& name : a.add) {
-    progress(a.model, "adding " + name + ": fitting its parameters to the measurement");
+    progress(a.model, "adding " + name + ": fitting its parameters to the measurement (" + fmt(seconds_since(t0), 3) +
+                          " s so far)");
     // One candidate: affordable to fit to convergence (diagnose screens with few iterations).
     wb::DiagnoseOptions fit_opt = diagnose_options(a.model);
     fit_opt.max_iterations = kAddIterationFactor * a.model.max_iterations;
     wb::AddedEffect ad = wb::fit_and_add(runner, ms, setup, name, fit_opt);
     // Then polish from there with the finer step.
     fit_opt.step_fraction = kAddStepFraction;
+    progress(a.model, "  " + describe_added(ad) + " after the first fit; polishing with a finer step (" +
+                          fmt(seconds_since(t0), 3) + " s so far)");
     ad = wb::refine_added(runner, ms, setup, {ad}, fit_opt).front();
     setup = ad.setup;
     wb::CompareResult after = wb::compare(m, runner.run(m, setup));
@@ -304,6 +320,7 @@ void run_diagnose(const DiagnoseArgs& a) {
   const wb::SimRunner runner(mf.runner);
   wb::ParameterCandidateOptions po;
   po.deck_mu = !a.no_deck_mu;
+  for (const auto& m : ms) report_smoothing(a.model, runner, m);
   progress(a.model, "baseline runs on " + std::to_string(ms.size()) + " measurement(s)");
   wb::StudyProblem study = wb::build_study(runner, ms, mf.setup, po);
   for (const auto& b : study.baselines) require_trustworthy(b, "diagnose: the baseline comparison of " + b.measurement);
@@ -339,6 +356,8 @@ void run_diagnose(const DiagnoseArgs& a) {
   for (const auto& p : a.measurements) std::cout << " " << p;
   std::cout << "\n" << d.samples << " weighted residuals, baseline RSS " << fmt(d.rss_baseline, 5);
   if (d.noise_p_value) std::cout << " (chi-square tail p = " << fmt(*d.noise_p_value, 3) << ")";
+  std::cout << "\neffective samples " << fmt(d.effective_samples, 4) << " of " << d.samples
+            << " (residual autocorrelation time " << fmt(d.autocorrelation_time, 3) << " samples)";
   std::cout << "\n\n" << report::table_to_text(wb::diagnose_table(d)) << "\n";
   if (d.verdict == "none") {
     std::cout << "verdict: nothing is missing";
@@ -351,7 +370,17 @@ void run_diagnose(const DiagnoseArgs& a) {
       for (std::size_t j = 0; j < c.parameters.size(); ++j) {
         std::cout << " " << c.parameters[j].name << " = " << fmt(c.fitted[j], 4) << " " << c.parameters[j].unit;
       }
-      std::cout << "\n  it explains " << fmt(100.0 * c.error_reduction, 3) << " % of the squared error\n";
+      std::cout << "\n  it explains " << fmt(100.0 * c.error_reduction, 3) << " % of the squared error";
+      if (d.unexplained_excess) {
+        std::cout << "; " << fmt(100.0 * *d.unexplained_excess, 3) << " % of the error above the noise stays unexplained";
+      }
+      std::cout << "\n";
+      if (!d.runner_up.empty() && !d.separable) {
+        std::cout << "  not separable by this file from " << d.runner_up << " (dBIC only " << fmt(d.runner_up_delta_bic_gap, 3)
+                  << " worse)";
+        if (d.separating_phase) std::cout << "; a manoeuvre with more " << wb::phase_name(*d.separating_phase) << " would tell them apart";
+        std::cout << "\n";
+      }
       std::cout << "  next: deckhand compare " << a.measurements.front() << " --add '" << c.name << "'\n";
     }
   }
@@ -387,7 +416,7 @@ void run_diagnose(const DiagnoseArgs& a) {
 // ---------------------------------------------------------------- synth
 struct SynthArgs {
   wb::SynthConfig cfg;
-  std::vector<std::string> effect_params, effect_channels, noise, bias, gaps;
+  std::vector<std::string> effect_params, effect_channels, noise, bias, gaps, input_noise;
   std::string channels;
   std::string out;
   std::string answers;
@@ -422,6 +451,7 @@ void run_synth(SynthArgs& a) {
   }
   for (const auto& s : a.noise) c.noise.insert(key_value(s, "--noise"));
   for (const auto& s : a.bias) c.bias.insert(key_value(s, "--bias"));
+  for (const auto& s : a.input_noise) c.input_noise.insert(key_value(s, "--input-noise"));
   for (const auto& s : a.gaps) {
     const auto colon = s.find(':');
     if (colon == std::string::npos) throw std::invalid_argument("--gap '" + s + "': expected start_s:end_s");
@@ -519,6 +549,11 @@ void add_workbench_commands(CLI::App& app) {
     cmd->add_option("--noise", a->noise, "Noise sigma of a column, e.g. probe_fy_N=100 (repeatable)");
     cmd->add_option("--bias", a->bias, "Hidden constant bias of a column, e.g. probe_fx_N=300 (repeatable)");
     cmd->add_flag("!--no-noise-in-sidecar", a->cfg.noise_in_sidecar, "Do not state the noise sigmas in the sidecar");
+    cmd->add_option("--input-noise", a->input_noise,
+                    "Noise sigma of a logged input, e.g. claw_x_m=0.0002 (repeatable; the truth has the clean input)");
+    cmd->add_option("--deck-heel", a->cfg.deck_heel_deg, "Constant deck heel added to the deck roll, deg")
+        ->check(plausible(config::Quantity::kDeckAngle_deg));
+    cmd->add_flag("--wrap-heading", a->cfg.wrap_heading, "Log the heading wrapped to (-180, 180] like the castor");
     cmd->add_option("--seed", a->cfg.seed, "Random seed");
     cmd->callback([a] { run_synth(*a); });
   }

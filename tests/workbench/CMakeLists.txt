@@ -20,7 +20,7 @@ deckhand_add_test(workbench_report_test
 
 # The simulator adapters (SimRunner, synth, model files): short runs of case1.
 deckhand_add_test(workbench_sim_test
-  SOURCES sim_runner_test.cpp
+  SOURCES sim_runner_test.cpp sensor_effects_test.cpp
   DEPS deckhand::workbench_sim
   LABELS workbench
 )

@@ -292,3 +292,200 @@ TEST(Diagnose, RefusesAVerdictFromTooFewResiduals) {
   };
   EXPECT_NO_THROW(wb::diagnose(p));
 }
+
+TEST(Statistics, AutocorrelationTimeOfWhiteNoiseAndOfAnAr1Process) {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> n(0.0, 1.0);
+  std::vector<double> white(20000), ar(20000);
+  double x = 0.0;
+  constexpr double kPhi = 0.8;  // AR(1): tau = (1 + phi) / (1 - phi) = 9
+  for (std::size_t i = 0; i < white.size(); ++i) {
+    white[i] = n(rng);
+    x = kPhi * x + n(rng);
+    ar[i] = x;
+  }
+  EXPECT_NEAR(wb::integrated_autocorrelation_time(white.data(), white.size()), 1.0, 0.1);
+  EXPECT_NEAR(wb::integrated_autocorrelation_time(ar.data(), ar.size()), 9.0, 1.0);
+  const double c[] = {1.0, 1.0, 1.0};
+  EXPECT_DOUBLE_EQ(wb::integrated_autocorrelation_time(c, 3), 1.0);
+}
+
+TEST(Diagnose, AManyParameterCandidateDoesNotBeatNothingOnPureNoise) {
+  // 30 free amplitudes of smooth basis functions fit ~30 of the noise's degrees of freedom:
+  // RSS falls by ~30/n, which only the BIC's k ln n penalty keeps from looking like evidence.
+  const auto y = measure(Truth{});
+  const auto t = times();
+  constexpr int kBasis = 30;
+  wb::Candidate many;
+  many.name = "many";
+  for (int j = 0; j < kBasis; ++j) many.parameters.push_back({"a" + std::to_string(j), "N", -50.0, 50.0, 0.0});
+  many.residuals = [t, y](const std::vector<double>& p, Eigen::VectorXd& r) {
+    r = residual(Truth{}, y);
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      double add = 0.0;
+      for (int j = 0; j < kBasis; ++j) add += p[static_cast<std::size_t>(j)] * std::sin(0.05 * (j + 1) * t[i] + j);
+      r(static_cast<Eigen::Index>(i)) += add / kSigma;
+    }
+    return true;
+  };
+  for (const bool known : {true, false}) {
+    SCOPED_TRACE(known ? "noise known" : "noise unknown");
+    wb::DiagnoseProblem p;
+    p.baseline_residual = residual(Truth{}, y);
+    p.noise_known = known;
+    p.candidates = {many};
+    const auto r = wb::diagnose(p);
+    ASSERT_EQ(r.candidates.size(), 1u);
+    const auto& c = r.candidates.front();
+    EXPECT_GT(c.error_reduction, 0.0);       // it did fit some of the noise
+    EXPECT_GT(c.delta_bic, 0.0);             // ... and the penalty outweighs it
+    EXPECT_GT(r.posterior_none, c.posterior);
+    EXPECT_EQ(r.verdict, "none");
+  }
+}
+
+namespace {
+// Two "channels" of 1200 samples each: A (the one the sensor effect acts on) and B.
+struct TwoChannels {
+  std::vector<double> t = times();
+  std::vector<double> yA, yB;       // measured
+  double gain_truth = 1.0;
+  double missing_N = 0.0;           // a physical effect on both channels
+  static double sig_a(double t) { return 1000.0 * std::sin(0.2 * t); }
+  static double sig_b(double t) { return 800.0 * std::cos(0.13 * t); }
+  // The missing effect: a swivel-like transient, half of it in phase with A's signal.
+  static double eff(double t) { return swivel_shape(t) + 0.5 * std::sin(0.2 * t); }
+  TwoChannels(double gain, double missing) : gain_truth(gain), missing_N(missing) {
+    std::mt19937 rng(kSeed);
+    std::normal_distribution<double> n(0.0, kSigma);
+    for (double x : t) {
+      yA.push_back(gain * (sig_a(x) + missing * eff(x)) + n(rng));
+      yB.push_back(sig_b(x) + missing * eff(x) + n(rng));
+    }
+  }
+  // Model: gain g on A, amount m of the missing effect.
+  Eigen::VectorXd res(double g, double m) const {
+    const auto n = t.size();
+    Eigen::VectorXd r(static_cast<Eigen::Index>(2 * n));
+    for (std::size_t i = 0; i < n; ++i) {
+      r(static_cast<Eigen::Index>(i)) = (g * (sig_a(t[i]) + m * eff(t[i])) - yA[i]) / kSigma;
+      r(static_cast<Eigen::Index>(n + i)) = (sig_b(t[i]) + m * eff(t[i]) - yB[i]) / kSigma;
+    }
+    return r;
+  }
+  wb::DiagnoseProblem problem(bool with_physical) const {
+    wb::DiagnoseProblem p;
+    p.baseline_residual = res(1.0, 0.0);
+    p.segment_starts = {0, t.size()};
+    wb::Candidate gain;
+    gain.name = "sensor_gain(A)";
+    gain.parameters = {{"gain", "-", 0.5, 2.0, 1.0}};
+    gain.residuals = [this](const std::vector<double>& q, Eigen::VectorXd& r) { r = res(q[0], 0.0); return true; };
+    for (std::size_t i = 0; i < t.size(); ++i) gain.local_entries.push_back(i);
+    p.candidates.push_back(gain);
+    if (with_physical) {
+      wb::Candidate phys;
+      phys.name = "swivel";
+      phys.parameters = {{"amount_N", "N", -200.0, 200.0, 0.0}};
+      phys.residuals = [this](const std::vector<double>& q, Eigen::VectorXd& r) { r = res(1.0, q[0]); return true; };
+      p.candidates.push_back(phys);
+    }
+    return p;
+  }
+};
+}  // namespace
+
+TEST(Diagnose, ASensorGainMustShowItsOwnSignatureToWin) {
+  // Truth: the physical effect is missing (on both channels), the gain is right. The gain on
+  // A can absorb the half of A's residual that is in phase with A's signal: significant and
+  // with a negative dBIC, but not its signature (a gain error would leave nothing on A).
+  const TwoChannels d(1.0, 60.0);
+  const auto alone = wb::diagnose(d.problem(false));
+  ASSERT_EQ(alone.candidates.size(), 1u);
+  const auto& g = alone.candidates.front();
+  EXPECT_LT(g.delta_bic, 0.0);                 // it would win on the BIC alone
+  EXPECT_LT(g.p_adjusted, 0.05);
+  EXPECT_TRUE(g.local);
+  EXPECT_LT(g.local_explained, 0.7);
+  EXPECT_FALSE(g.signature_present);
+  EXPECT_EQ(alone.verdict, "none");
+  const auto both = wb::diagnose(d.problem(true));
+  EXPECT_EQ(both.verdict, "swivel");
+  EXPECT_EQ(both.candidates.front().name, "swivel");
+  // Truth: a 5 % gain error on A and nothing missing: its signature is there.
+  const TwoChannels e(1.05, 0.0);
+  const auto r = wb::diagnose(e.problem(true));
+  EXPECT_EQ(r.verdict, "sensor_gain(A)");
+  EXPECT_GT(r.candidates.front().local_explained, 0.9);
+  EXPECT_NEAR(r.candidates.front().fitted[0], 1.05, 0.002);
+}
+
+TEST(Diagnose, CorrelatedModelErrorLowersTheEffectiveSampleSizeAndTheConfidence) {
+  // Truth: castor friction plus a slowly varying model error (AR(1) in time, tau ~ 40
+  // samples) that no candidate explains.
+  Truth truth;
+  truth.castor_N = 12.0;
+  auto y = measure(truth);
+  std::mt19937 rng(9);
+  std::normal_distribution<double> n(0.0, 1.0);
+  double x = 0.0;
+  constexpr double kPhi = 0.95;
+  for (double& v : y) {
+    x = kPhi * x + n(rng);
+    v += 6.0 * x;  // ~ 19 N standard deviation: twice the sensor noise
+  }
+  const auto p = problem_for(Truth{}, y);
+  wb::DiagnoseOptions naive;
+  naive.effective_samples = false;
+  const auto honest = wb::diagnose(p);
+  const auto over = wb::diagnose(p, naive);
+  EXPECT_DOUBLE_EQ(over.effective_samples, static_cast<double>(y.size()));
+  EXPECT_LT(honest.effective_samples, 0.2 * static_cast<double>(y.size()));
+  EXPECT_GT(honest.autocorrelation_time, 5.0);
+  // The verdict's evidence shrinks with n_eff, and most of the error stays unexplained.
+  const auto bic_of = [](const wb::DiagnoseResult& r, const std::string& name) -> double {
+    for (const auto& c : r.candidates) {
+      if (c.name == name) return c.delta_bic;
+    }
+    return NAN;
+  };
+  EXPECT_GT(bic_of(honest, "castor_friction"), 0.2 * bic_of(over, "castor_friction"));
+  if (honest.verdict != "none") {
+    ASSERT_TRUE(honest.unexplained_excess.has_value());
+    EXPECT_GT(*honest.unexplained_excess, 0.3);
+  }
+}
+
+TEST(Diagnose, SaysWhenTwoCandidatesAreNotSeparableByTheFile) {
+  // castor_friction and a near twin (its shape plus 2 % of another): this file cannot tell
+  // them apart, and the verdict must say so.
+  Truth truth;
+  truth.castor_N = 30.0;
+  const auto y = measure(truth);
+  auto p = problem_for(Truth{}, y);
+  wb::Candidate twin;
+  twin.name = "castor_twin";
+  twin.parameters = {{"torque_N", "N", 0.0, 200.0, 10.0}};
+  twin.residuals = [y](const std::vector<double>& q, Eigen::VectorXd& r) {
+    const auto t = times();
+    r = residual(Truth{}, y);
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      r(static_cast<Eigen::Index>(i)) += q[0] * (castor_shape(t[i]) + 0.02 * swivel_shape(t[i])) / kSigma;
+    }
+    return true;
+  };
+  p.candidates.push_back(twin);
+  for (double t : times()) {
+    p.phases.push_back(std::abs(std::cos(0.3 * t)) < 0.3 ? wb::Phase::CastorFlip : wb::Phase::SteadyTraverse);
+  }
+  const auto r = wb::diagnose(p);
+  ASSERT_TRUE(r.verdict == "castor_friction" || r.verdict == "castor_twin") << r.verdict;
+  EXPECT_FALSE(r.separable);
+  EXPECT_EQ(r.runner_up, r.verdict == "castor_friction" ? "castor_twin" : "castor_friction");
+  EXPECT_LT(r.runner_up_delta_bic_gap, 6.0);
+  EXPECT_NE(r.reason.find("not separable"), std::string::npos) << r.reason;
+  EXPECT_TRUE(r.separating_phase.has_value());
+  // The plain case is separable.
+  const auto plain = wb::diagnose(problem_for(Truth{}, y));
+  EXPECT_TRUE(plain.separable);
+}

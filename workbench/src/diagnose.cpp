@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -87,6 +88,7 @@ class SimulationCost final : public ceres::CostFunction {
 struct Screened {
   CandidateResult result;
   Eigen::VectorXd signature;
+  Eigen::VectorXd residual;  // at the fitted parameters
 };
 
 Screened screen(const Candidate& c, const Eigen::VectorXd& r0, const DiagnoseOptions& opt) {
@@ -103,6 +105,7 @@ Screened screen(const Candidate& c, const Eigen::VectorXd& r0, const DiagnoseOpt
   res.fitted = p0;
   res.rss = rss0;
   out.signature = Eigen::VectorXd::Zero(n);
+  out.residual = r0;
   Eigen::VectorXd r_start;
   Eigen::MatrixXd J;
   if (!f(p0, r_start) || !jacobian(f, c.parameters, p0, r_start, opt.step_fraction, J)) {
@@ -118,6 +121,7 @@ Screened screen(const Candidate& c, const Eigen::VectorXd& r0, const DiagnoseOpt
   // Good start: one Gauss-Newton step from p0, clipped to the bounds.
   std::vector<double> p = p0;
   double rss_best = r_start.squaredNorm();
+  Eigen::VectorXd r_best = r_start;
   {
     const Eigen::VectorXd d = J.colPivHouseholderQr().solve(-r_start);
     std::vector<double> q = p0;
@@ -128,6 +132,7 @@ Screened screen(const Candidate& c, const Eigen::VectorXd& r0, const DiagnoseOpt
     if (f(q, r_q) && r_q.squaredNorm() < rss_best) {
       p = q;
       rss_best = r_q.squaredNorm();
+      r_best = r_q;
     }
   }
   // Bounded Levenberg-Marquardt with few iterations.
@@ -157,10 +162,38 @@ Screened screen(const Candidate& c, const Eigen::VectorXd& r0, const DiagnoseOpt
   if (res.fit_ok && f(x, r_fit) && r_fit.squaredNorm() <= rss_best) {
     p = x;
     rss_best = r_fit.squaredNorm();
+    r_best = r_fit;
   }
   res.fitted = p;
   res.rss = rss_best;
+  out.residual = r_best;
   res.evaluations = f.count();
+  return out;
+}
+
+// The manoeuvre phase where the unit signatures of two candidates differ most (mean squared
+// difference per residual entry), if phases are given.
+std::optional<Phase> distinguishing_phase(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double cs,
+                                          const std::vector<Phase>& phases) {
+  if (phases.empty() || !(a.norm() > 0.0) || !(b.norm() > 0.0)) return std::nullopt;
+  const Eigen::VectorXd diff = a / a.norm() - (cs < 0 ? -1.0 : 1.0) * b / b.norm();
+  std::array<double, kPhaseCount> sum{};
+  std::array<std::size_t, kPhaseCount> count{};
+  for (Eigen::Index r = 0; r < diff.size(); ++r) {
+    const auto ph = static_cast<std::size_t>(phases[static_cast<std::size_t>(r)]);
+    sum[ph] += diff(r) * diff(r);
+    ++count[ph];
+  }
+  std::optional<Phase> out;
+  double best = -1.0;
+  for (std::size_t ph = 0; ph < kPhaseCount; ++ph) {
+    if (count[ph] == 0) continue;
+    const double mean = sum[ph] / static_cast<double>(count[ph]);
+    if (mean > best) {
+      best = mean;
+      out = static_cast<Phase>(ph);
+    }
+  }
   return out;
 }
 
@@ -192,12 +225,25 @@ DiagnoseResult diagnose(const DiagnoseProblem& problem, const DiagnoseOptions& o
       }
     }
   }
+  for (const auto& c : problem.candidates) {
+    for (std::size_t i = 0; i < c.local_entries.size(); ++i) {
+      if (c.local_entries[i] >= static_cast<std::size_t>(r0.size()) || (i > 0 && c.local_entries[i] <= c.local_entries[i - 1])) {
+        throw std::invalid_argument("diagnose: candidate '" + c.name + "' local entries out of range or not increasing");
+      }
+    }
+  }
+  for (std::size_t i = 0; i < problem.segment_starts.size(); ++i) {
+    const std::size_t st = problem.segment_starts[i];
+    if (st >= static_cast<std::size_t>(r0.size()) || (i == 0 && st != 0) || (i > 0 && st <= problem.segment_starts[i - 1])) {
+      throw std::invalid_argument("diagnose: segment starts must increase from 0 within the residual");
+    }
+  }
   DiagnoseResult out;
-  const double n = static_cast<double>(r0.size());
+  const double n_samples = static_cast<double>(r0.size());
   out.samples = static_cast<std::size_t>(r0.size());
   out.rss_baseline = r0.squaredNorm();
   if (problem.noise_known) {
-    out.noise_p_value = chi_square_upper_tail(out.rss_baseline, n);
+    out.noise_p_value = chi_square_upper_tail(out.rss_baseline, n_samples);
     out.within_noise = *out.noise_p_value > opt.noise_significance;
   }
   // Screen every candidate (optionally in parallel).
@@ -213,6 +259,49 @@ DiagnoseResult diagnose(const DiagnoseProblem& problem, const DiagnoseOptions& o
     for (int t = 1; t < threads; ++t) pool.emplace_back(work);
     work();
     for (auto& t : pool) t.join();
+  }
+  // Effective sample size from what the best candidate leaves unexplained.
+  double n = n_samples;
+  {
+    const Eigen::VectorXd* rest = &r0;
+    double rss_min = out.rss_baseline;
+    for (const auto& sc : screened) {
+      if (sc.result.rss < rss_min && sc.residual.size() == r0.size()) {
+        rss_min = sc.result.rss;
+        rest = &sc.residual;
+      }
+    }
+    if (opt.effective_samples) {
+      std::vector<std::size_t> starts = problem.segment_starts;
+      if (starts.empty()) starts = {0};
+      double n_eff = 0.0;
+      for (std::size_t s_i = 0; s_i < starts.size(); ++s_i) {
+        const std::size_t a = starts[s_i];
+        const std::size_t b = s_i + 1 < starts.size() ? starts[s_i + 1] : static_cast<std::size_t>(r0.size());
+        n_eff += static_cast<double>(b - a) / integrated_autocorrelation_time(rest->data() + a, b - a);
+      }
+      n = std::clamp(n_eff, 1.0, n_samples);
+    }
+  }
+  out.effective_samples = n;
+  out.autocorrelation_time = n_samples / n;
+  // Local signatures (measurement effects on one channel).
+  for (std::size_t i = 0; i < m; ++i) {
+    const Candidate& c = problem.candidates[i];
+    CandidateResult& res = screened[i].result;
+    if (c.local_entries.empty()) continue;
+    res.local = true;
+    double rss_l0 = 0.0, rss_l1 = 0.0;
+    for (const std::size_t e : c.local_entries) {
+      const auto ei = static_cast<Eigen::Index>(e);
+      rss_l0 += r0(ei) * r0(ei);
+      if (screened[i].residual.size() == r0.size()) rss_l1 += screened[i].residual(ei) * screened[i].residual(ei);
+    }
+    if (screened[i].residual.size() != r0.size()) rss_l1 = rss_l0;
+    const double floor = problem.noise_known ? static_cast<double>(c.local_entries.size()) : 0.0;
+    const double excess = rss_l0 - floor;
+    res.local_explained = excess > 0.0 ? (rss_l0 - rss_l1) / excess : 0.0;
+    res.signature_present = res.local_explained >= opt.signature_fraction;
   }
   // Information criteria and tests.
   std::vector<double> p_values(m, 1.0);
@@ -232,7 +321,7 @@ DiagnoseResult diagnose(const DiagnoseProblem& problem, const DiagnoseOptions& o
   for (std::size_t i = 0; i < m; ++i) {
     CandidateResult& c = screened[i].result;
     c.p_adjusted = adj[i];
-    c.significant = adj[i] < opt.significance && c.delta_bic < 0.0;
+    c.significant = adj[i] < opt.significance && c.delta_bic < 0.0 && c.signature_present;
   }
   // BIC weights over {none} U candidates (log-sum-exp for stability).
   double min_half = 0.0;  // none: dBIC = 0
@@ -248,26 +337,8 @@ DiagnoseResult diagnose(const DiagnoseProblem& problem, const DiagnoseOptions& o
       const Eigen::VectorXd& b = screened[j].signature;
       const double cs = cosine(a, b);
       if (std::abs(cs) < opt.confounded_cosine) continue;
-      ConfoundedPair pair{screened[i].result.name, screened[j].result.name, std::abs(cs), std::nullopt};
-      if (!problem.phases.empty()) {
-        const Eigen::VectorXd diff = a / a.norm() - (cs < 0 ? -1.0 : 1.0) * b / b.norm();
-        std::array<double, kPhaseCount> sum{};
-        std::array<std::size_t, kPhaseCount> count{};
-        for (Eigen::Index r = 0; r < diff.size(); ++r) {
-          const auto ph = static_cast<std::size_t>(problem.phases[static_cast<std::size_t>(r)]);
-          sum[ph] += diff(r) * diff(r);
-          ++count[ph];
-        }
-        double best = -1.0;
-        for (std::size_t ph = 0; ph < kPhaseCount; ++ph) {
-          if (count[ph] == 0) continue;
-          const double mean = sum[ph] / static_cast<double>(count[ph]);
-          if (mean > best) {
-            best = mean;
-            pair.distinguishing_phase = static_cast<Phase>(ph);
-          }
-        }
-      }
+      ConfoundedPair pair{screened[i].result.name, screened[j].result.name, std::abs(cs),
+                          distinguishing_phase(a, b, cs, problem.phases)};
       screened[i].result.confounded_with.push_back(pair.b);
       screened[j].result.confounded_with.push_back(pair.a);
       out.confounded.push_back(pair);
@@ -276,10 +347,13 @@ DiagnoseResult diagnose(const DiagnoseProblem& problem, const DiagnoseOptions& o
   for (auto& s : screened) {
     s.result.signature.assign(s.signature.data(), s.signature.data() + s.signature.size());
   }
-  // Rank by dBIC.
+  // Rank by dBIC, candidates without their local signature after all others.
   std::stable_sort(screened.begin(), screened.end(), [](const Screened& a, const Screened& b) {
+    if (a.result.signature_present != b.result.signature_present) return a.result.signature_present;
     return a.result.delta_bic < b.result.delta_bic;
   });
+  std::vector<Eigen::VectorXd> signatures;
+  for (const auto& sc : screened) signatures.push_back(sc.signature);
   for (std::size_t i = 0; i < m; ++i) {
     screened[i].result.rank = i + 1;
     out.candidates.push_back(std::move(screened[i].result));
@@ -291,13 +365,31 @@ DiagnoseResult diagnose(const DiagnoseProblem& problem, const DiagnoseOptions& o
     out.confidence = out.posterior_none;
     return out;
   }
-  for (const auto& c : out.candidates) {
-    if (c.significant) {
-      out.verdict = c.name;
-      out.reason = "largest BIC improvement among the significant candidates";
-      out.confidence = c.posterior;
-      return out;
+  for (std::size_t i = 0; i < out.candidates.size(); ++i) {
+    const CandidateResult& c = out.candidates[i];
+    if (!c.significant) continue;
+    out.verdict = c.name;
+    out.reason = "largest BIC improvement among the significant candidates";
+    out.confidence = c.posterior;
+    out.unexplained_fraction = out.rss_baseline > 0.0 ? c.rss / out.rss_baseline : 1.0;
+    if (problem.noise_known && out.rss_baseline > n_samples) {
+      out.unexplained_excess = std::clamp((c.rss - n_samples) / (out.rss_baseline - n_samples), 0.0, 1.0);
     }
+    for (std::size_t j = i + 1; j < out.candidates.size(); ++j) {
+      const CandidateResult& o = out.candidates[j];
+      if (!o.signature_present || !(o.delta_bic < 0.0)) continue;
+      out.runner_up = o.name;
+      out.runner_up_delta_bic_gap = o.delta_bic - c.delta_bic;
+      out.separable = out.runner_up_delta_bic_gap >= opt.separable_delta_bic;
+      out.separating_phase =
+          distinguishing_phase(signatures[i], signatures[j], cosine(signatures[i], signatures[j]), problem.phases);
+      break;
+    }
+    if (!out.separable) {
+      out.reason += "; not separable from " + out.runner_up + " by this file (dBIC within " +
+                    std::to_string(out.runner_up_delta_bic_gap) + ")";
+    }
+    return out;
   }
   out.verdict = "none";
   out.reason = m == 0 ? "no candidates" : "no candidate explains a significant part of the error";

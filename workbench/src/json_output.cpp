@@ -59,6 +59,14 @@ nlohmann::json diagnose_to_json(const DiagnoseResult& r) {
   doc["noise_p_value"] = opt(r.noise_p_value);
   doc["within_noise"] = r.within_noise;
   doc["posterior_none"] = num(r.posterior_none);
+  doc["effective_samples"] = num(r.effective_samples);
+  doc["autocorrelation_time"] = num(r.autocorrelation_time);
+  doc["unexplained_fraction"] = num(r.unexplained_fraction);
+  doc["unexplained_excess"] = opt(r.unexplained_excess);
+  doc["runner_up"] = r.runner_up.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.runner_up);
+  doc["runner_up_delta_bic_gap"] = num(r.runner_up_delta_bic_gap);
+  doc["separable"] = r.separable;
+  doc["separating_phase"] = r.separating_phase ? nlohmann::json(phase_name(*r.separating_phase)) : nlohmann::json(nullptr);
   doc["candidates"] = nlohmann::json::array();
   for (const auto& c : r.candidates) {
     nlohmann::json params = nlohmann::json::object();
@@ -78,6 +86,9 @@ nlohmann::json diagnose_to_json(const DiagnoseResult& r) {
                                  {"p_adjusted", num(c.p_adjusted)},
                                  {"significant", c.significant},
                                  {"signature_match", num(c.signature_match)},
+                                 {"local", c.local},
+                                 {"local_explained", num(c.local_explained)},
+                                 {"signature_present", c.signature_present},
                                  {"posterior", num(c.posterior)},
                                  {"confounded_with", c.confounded_with},
                                  {"evaluations", c.evaluations}});

@@ -85,4 +85,22 @@ std::vector<double> holm_adjust(const std::vector<double>& p) {
   return adj;
 }
 
+double integrated_autocorrelation_time(const double* x, std::size_t n, double window_factor) {
+  if (n < 3) return 1.0;
+  double mean = 0.0;
+  for (std::size_t i = 0; i < n; ++i) mean += x[i];
+  mean /= static_cast<double>(n);
+  double c0 = 0.0;
+  for (std::size_t i = 0; i < n; ++i) c0 += (x[i] - mean) * (x[i] - mean);
+  if (!(c0 > 0.0)) return 1.0;
+  double tau = 1.0;
+  for (std::size_t k = 1; k < n; ++k) {
+    double ck = 0.0;
+    for (std::size_t i = 0; i + k < n; ++i) ck += (x[i] - mean) * (x[i + k] - mean);
+    tau += 2.0 * ck / c0;
+    if (static_cast<double>(k) >= window_factor * tau) break;
+  }
+  return std::clamp(tau, 1.0, static_cast<double>(n));
+}
+
 }  // namespace deckhand::workbench

@@ -1,6 +1,7 @@
 #include "deckhand/workbench/study.hpp"
 
 #include <algorithm>
+#include <map>
 #include <stdexcept>
 
 namespace deckhand::workbench {
@@ -38,6 +39,8 @@ StudyProblem build_study(const ModelRunner& runner, const std::vector<Measuremen
   std::vector<Phase> phases;
   std::vector<double> r0;
   bool noise_known = true;
+  std::vector<std::size_t> segment_starts;
+  std::map<std::string, std::vector<std::size_t>> entries_of;  // column -> stacked entry indices
   for (const auto& m : measurements) {
     const ModelRun run = runner.run(m, base);
     study.baselines.push_back(compare(m, run, compare_options));
@@ -45,6 +48,12 @@ StudyProblem build_study(const ModelRunner& runner, const std::vector<Measuremen
     Eigen::VectorXd r;
     if (!weighted_residual(study.layouts.back(), m, run, r)) {
       throw std::runtime_error("build_study: baseline run does not cover " + m.csv_path);
+    }
+    const std::size_t offset = r0.size();
+    const auto& entries = study.layouts.back().entries;
+    for (std::size_t e = 0; e < entries.size(); ++e) {
+      if (e == 0 || entries[e].channel != entries[e - 1].channel) segment_starts.push_back(offset + e);
+      entries_of[study.layouts.back().columns[entries[e].channel]].push_back(offset + e);
     }
     r0.insert(r0.end(), r.data(), r.data() + r.size());
     const auto ph = layout_phases(study.layouts.back(), study.baselines.back());
@@ -55,6 +64,7 @@ StudyProblem build_study(const ModelRunner& runner, const std::vector<Measuremen
   study.problem.baseline_residual = study.r0;
   study.problem.phases = phases;
   study.problem.noise_known = noise_known;
+  study.problem.segment_starts = segment_starts;
   // Residual function shared by all candidates: run every measurement, stack.
   const auto layouts = study.layouts;
   const auto make_fn = [&runner, &measurements, layouts, base](std::string name, std::vector<ParameterSpec> spec) {
@@ -77,14 +87,14 @@ StudyProblem build_study(const ModelRunner& runner, const std::vector<Measuremen
   const std::vector<std::string> on = runner.active_effects(base);
   for (const auto& e : runner.catalogue()) {
     if (std::find(on.begin(), on.end(), e.name) != on.end() || e.parameters.empty()) continue;
-    std::vector<std::string> names;
     if (e.acts_on_channel) {
-      for (const auto& col : study.layouts.front().columns) names.push_back(e.name + "(" + col + ")");
+      // A measurement effect acts on its channel alone: it must show its signature there.
+      for (const auto& col : study.layouts.front().columns) {
+        const std::string n = e.name + "(" + col + ")";
+        study.problem.candidates.push_back({n, e.description, e.parameters, make_fn(n, e.parameters), entries_of[col]});
+      }
     } else {
-      names.push_back(e.name);
-    }
-    for (const auto& n : names) {
-      study.problem.candidates.push_back({n, e.description, e.parameters, make_fn(n, e.parameters)});
+      study.problem.candidates.push_back({e.name, e.description, e.parameters, make_fn(e.name, e.parameters)});
     }
   }
   if (params.deck_mu) {

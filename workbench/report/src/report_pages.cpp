@@ -100,6 +100,7 @@ report::Table diagnose_table(const DiagnoseResult& d) {
     }
     std::string conf;
     for (const auto& o : c.confounded_with) conf += (conf.empty() ? "" : ", ") + o;
+    if (!c.signature_present) conf = "no own signature (" + report::format_number(100.0 * c.local_explained, 3) + " % of its channel)" + (conf.empty() ? "" : "; " + conf);
     const auto style = c.name == d.verdict ? report::CellStyle::Emphasis : report::CellStyle::Plain;
     t.rows.push_back({std::to_string(c.rank), TableCell(c.name, style), fitted, percent_cell(c.error_reduction),
                       number_cell(c.delta_bic, kDigits), number_cell(c.p_adjusted, 3), number_cell(c.signature_match, 3),

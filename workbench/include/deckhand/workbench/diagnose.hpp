@@ -22,13 +22,32 @@
 //                least-squares step of J against -r0; above confounded_cosine the pair is
 //                confounded, and the manoeuvre phase where the unit signatures differ most
 //                (mean squared difference per sample) is the one that tells them apart.
+// Effective sample size: residuals of a time series under model error are neither white nor
+// independent, and n of them carry far less than n samples' worth of evidence. n_eff =
+// sum over the contiguous series s (a channel of a file) of n_s / tau_s, tau_s the
+// integrated autocorrelation time (statistics.hpp) of what stays unexplained: the residual
+// of the best-fitting candidate (of the baseline if none improves it). White residuals
+// (the missing effect found, only noise left) give n_eff = n. n_eff replaces n in the BIC
+// change and the likelihood ratio:  dBIC = n_eff ln(RSS_c/RSS_0) + k ln n_eff,
+// LR = n_eff ln(RSS_0/RSS_c). (The "within noise" chi-square keeps n: under it the residual
+// is the white sensor noise.)
+// Local signature: a candidate that acts on part of the residual only (a sensor effect on
+// one channel: Candidate::local_entries) is a claim about that instrument, so it must
+// explain most of that channel's excess error by its own signature (a bias a constant, a
+// gain a residual proportional to the signal, a delay one proportional to its derivative):
+// local explained = (RSS_L0 - RSS_Lc) / (RSS_L0 - |L|) (noise known; else / RSS_L0) at least
+// signature_fraction. Without it the candidate cannot be the verdict and ranks after every
+// candidate that has it.
 // Verdict: "none" when the baseline RSS is within the noise (chi-square upper tail of
 // RSS_0 with n dof above noise_significance, only when the noise is known) or when no
-// candidate is significant with dBIC < 0; otherwise the best-ranked significant one.
-// Ranking by dBIC. Confidence: BIC weights exp(-dBIC/2), normalised over the candidates and
-// the baseline ("none", dBIC = 0) — an approximate posterior probability (Kass & Raftery 1995).
-// Caveat: samples of a time series are correlated, so the LR test is optimistic; the BIC
-// with n samples shares that. Keep sample rates moderate.
+// candidate is significant with dBIC < 0 (and its signature, if local); otherwise the
+// best-ranked significant one. Ranking by dBIC. Confidence: BIC weights exp(-dBIC/2),
+// normalised over the candidates and the baseline ("none", dBIC = 0) — an approximate
+// posterior probability (Kass & Raftery 1995). The verdict states the fraction of the
+// error (and of the error above the noise) it leaves unexplained, and whether the runner-up
+// is separable by this file: not if its dBIC is within separable_delta_bic of the verdict's
+// (6: "strong" evidence, Kass & Raftery), then with the manoeuvre phase where the two
+// predicted corrections differ most.
 #pragma once
 
 #include <Eigen/Dense>
@@ -59,6 +78,9 @@ struct Candidate {
   std::string description;                // one line, for reports
   std::vector<ParameterSpec> parameters;  // at least one
   ResidualFunction residuals;
+  // Entries of r the candidate acts on alone (a measurement effect on one channel), in
+  // increasing order; empty = it may act anywhere. See "Local signature".
+  std::vector<std::size_t> local_entries = {};
 };
 
 struct DiagnoseProblem {
@@ -66,6 +88,9 @@ struct DiagnoseProblem {
   std::vector<Phase> phases;           // phase of each residual entry (or empty)
   bool noise_known = true;             // weights are 1/sigma with a known sigma
   std::vector<Candidate> candidates;
+  // Start index of each contiguous time series in r (a channel of a file), increasing,
+  // first 0; empty = r is one series. For the autocorrelation of the residual.
+  std::vector<std::size_t> segment_starts = {};
 };
 
 // Fewest weighted residuals a verdict is computed from: the likelihood-ratio test and the
@@ -81,6 +106,9 @@ struct DiagnoseOptions {
   double noise_significance = 0.05;    // "within noise" unless the chi-square tail is below this
   double confounded_cosine = 0.9;      // |cos| of signatures above this = confounded
   int threads = 1;                     // candidates screened in parallel (functions must be thread-safe)
+  bool effective_samples = true;       // n_eff from the residual autocorrelation (false: n)
+  double signature_fraction = 0.7;     // local candidates must explain this much of their channel's excess
+  double separable_delta_bic = 6.0;    // runner-up within this dBIC of the verdict: not separable
 };
 
 struct ConfoundedPair {
@@ -105,6 +133,9 @@ struct CandidateResult {
   double p_adjusted = 1.0;                 // Holm
   bool significant = false;
   double signature_match = 0.0;            // ||P_J r0|| / ||r0|| in [0, 1]
+  bool local = false;                      // acts on local_entries only (a sensor effect)
+  double local_explained = 1.0;            // of its channel's excess error (local candidates)
+  bool signature_present = true;           // local_explained >= signature_fraction (always true if not local)
   double posterior = 0.0;                  // BIC weight
   std::vector<double> signature;           // s = J d: the residual change it predicts (length n)
   std::vector<std::string> confounded_with;
@@ -118,6 +149,14 @@ struct DiagnoseResult {
   std::string reason;
   double confidence = 0.0;                 // posterior weight of the verdict
   std::size_t samples = 0;                 // n
+  double effective_samples = 0.0;          // n_eff (= n when effective_samples is off)
+  double autocorrelation_time = 1.0;       // n / n_eff
+  double unexplained_fraction = 1.0;       // RSS_verdict / RSS_0 (1 for "none")
+  std::optional<double> unexplained_excess;  // (RSS_v - n) / (RSS_0 - n), noise known and RSS_0 > n
+  std::string runner_up;                   // the next candidate that could have been the verdict
+  double runner_up_delta_bic_gap = 0.0;    // its dBIC minus the verdict's
+  bool separable = true;                   // false: this file does not tell verdict and runner-up apart
+  std::optional<Phase> separating_phase;   // where their predicted corrections differ most
   double rss_baseline = 0.0;
   std::optional<double> noise_p_value;     // chi-square upper tail of RSS0 (noise known)
   bool within_noise = false;
