@@ -225,6 +225,7 @@ void run_compare(const CompareArgs& a) {
     wb::AddedEffect ad = wb::fit_and_add(runner, ms, setup, name, fit_opt);
     // Then polish from there with the finer step.
     fit_opt.step_fraction = kAddStepFraction;
+    fit_opt.polish_1d = true;
     progress(a.model, "  " + describe_added(ad) + " after the first fit; polishing with a finer step (" +
                           fmt(seconds_since(t0), 3) + " s so far)");
     ad = wb::refine_added(runner, ms, setup, {ad}, fit_opt).front();
@@ -399,9 +400,18 @@ void run_diagnose(const DiagnoseArgs& a) {
   if (!a.report.empty()) {
     report::HtmlReport page("deckhand diagnose");
     page.heading("Verdict");
-    page.paragraph(d.verdict == "none" ? "Nothing is missing: " + d.reason
-                                       : d.verdict + " is missing (confidence " + fmt(100.0 * d.confidence, 3) +
-                                             " %). " + d.reason);
+    std::string verdict = d.verdict == "none" ? "Nothing is missing: " + d.reason
+                                              : d.verdict + " is missing (confidence " + fmt(100.0 * d.confidence, 3) +
+                                                    " %). " + d.reason + ".";
+    if (d.verdict != "none" && d.unexplained_excess) {
+      verdict += " " + fmt(100.0 * *d.unexplained_excess, 3) + " % of the error above the noise stays unexplained.";
+    }
+    if (d.verdict != "none" && !d.separable && d.separating_phase) {
+      verdict += " A manoeuvre with more " + wb::phase_name(*d.separating_phase) + " would tell it from " + d.runner_up + ".";
+    }
+    verdict += " Effective samples " + fmt(d.effective_samples, 4) + " of " + std::to_string(d.samples) +
+               " (residual autocorrelation).";
+    page.paragraph(verdict);
     wb::add_diagnose_section(page, d, study.layouts.front(), study.baselines.front(), study.r0);
     for (const auto& b : study.baselines) wb::add_compare_section(page, b, "Baseline model against " + b.measurement);
     page.write(out_report);

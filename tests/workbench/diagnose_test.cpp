@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <vector>
 
@@ -488,4 +489,40 @@ TEST(Diagnose, SaysWhenTwoCandidatesAreNotSeparableByTheFile) {
   // The plain case is separable.
   const auto plain = wb::diagnose(problem_for(Truth{}, y));
   EXPECT_TRUE(plain.separable);
+}
+
+TEST(Diagnose, OneParameterPolishFindsAMinimumWithAKink) {
+  // A cost with a kink at the optimum (RSS excess proportional to |mu - 0.35|, as where a
+  // sliding wheel breaks away moves with the deck friction): forward-difference LM stalls
+  // next to it; the polish must land within 2e-4 (two finite-difference steps of 1e-4 of
+  // the range).
+  const auto y = measure(Truth{});
+  const auto t = times();
+  wb::Candidate c;
+  c.name = "parameter deck_mu";
+  c.parameters = {{"deck_mu", "", 0.2, 1.3, 0.9}};
+  c.residuals = [t, y](const std::vector<double>& p, Eigen::VectorXd& r) {
+    r = residual(Truth{}, y);
+    const double k = std::sqrt(std::abs(p[0] - 0.35));
+    for (std::size_t i = 0; i < t.size(); ++i) r(static_cast<Eigen::Index>(i)) += 20.0 * k * castor_shape(t[i]);
+    return true;
+  };
+  wb::DiagnoseProblem p;
+  {
+    Eigen::VectorXd r0;
+    c.residuals({0.9}, r0);
+    p.baseline_residual = r0;
+  }
+  p.candidates = {c};
+  wb::DiagnoseOptions opt;
+  opt.max_iterations = 15;
+  opt.step_fraction = 1e-4;
+  opt.polish_1d = true;
+  const auto r = wb::diagnose(p, opt);
+  EXPECT_NEAR(r.candidates.front().fitted[0], 0.35, 2e-4);
+  opt.polish_1d = false;
+  const auto lm = wb::diagnose(p, opt);
+  std::printf("[polish] LM alone: %.6f (%d evaluations), with the polish: %.6f (%d)\n", lm.candidates.front().fitted[0],
+              lm.candidates.front().evaluations, r.candidates.front().fitted[0], r.candidates.front().evaluations);
+  EXPECT_LE(r.candidates.front().evaluations - lm.candidates.front().evaluations, opt.polish_evaluations + 3);
 }

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -45,7 +46,20 @@ struct HiddenCase {
   wb::SynthConfig truth;
   std::vector<std::string> expected;  // candidates in the order they must be found; {"none"}
   bool to_noise = true;               // require the final RMS within 1.5 sigma (see deck_mu)
+  bool imperfect = false;             // the base model differs from the truth beyond the hidden
+                                      // effect: only the verdict is required
 };
+
+// The sensors of a real trial file: claw position logged with 0.2 mm of noise (smoothed by
+// the runner with that declared sigma), 150 N load cells, a 0.5 deg deck heel, the heading
+// wrapped like the castor, jitter and a logger gap.
+void real_sensors(wb::SynthConfig& c, double gap_start_s) {
+  c.input_noise = {{"claw_x_m", 2e-4}, {"claw_y_m", 2e-4}};
+  c.noise = {{"probe_fx_N", 150.0}, {"probe_fy_N", 150.0}};
+  c.deck_heel_deg = 0.5;
+  c.wrap_heading = true;
+  c.gaps = {{gap_start_s, gap_start_s + 0.4}};
+}
 
 wb::SynthConfig truth(const std::string& sc, double duration_s, unsigned long long seed) {
   wb::SynthConfig c;
@@ -122,6 +136,30 @@ std::vector<HiddenCase> cases() {
     // 0.35), which leaves probe_fy at ~3 sigma. Known weakness of the forward-difference LM.
     v.push_back({"wrong deck friction (wet deck, sidecar says dry)", c, {"parameter deck_mu"}, false});
   }
+  {
+    auto c = truth("case1_lateral", 8.0, 111);
+    c.effects = "+turn_slip";
+    c.effect_parameters = {{"turn_slip", "torsional_stiffness_main_Nm_per_rad", 40000.0},
+                           {"turn_slip", "spin_relaxation_length_m", 0.45}};
+    real_sensors(c, 5.0);
+    // Only the fall is required: the castor stands still after the leg, holding whatever the
+    // last millimetre of claw motion left it at, and that millimetre is below the claw
+    // sensor's noise: even at the truth's parameters the model's castor is ~12 sigma off
+    // on the smoothed inputs (1 sigma on the clean ones). A limit of input smoothing alone.
+    v.push_back({"turn_slip on a real-sensor file", c, {"turn_slip"}, false});
+  }
+  {
+    auto c = truth("case2_diagonal", 12.0, 112);
+    real_sensors(c, 7.0);
+    v.push_back({"nothing hidden on a real-sensor file", c, {"none"}});
+  }
+  {
+    auto c = truth("case1_lateral", 8.0, 113);
+    c.effects = "+castor_friction";
+    c.effect_parameters = {{"castor_friction", "torque_Nm", 300.0}};
+    c.truth_tire = "brush";  // the truth's tires are not the model's (Magic Formula)
+    v.push_back({"castor_friction with a brush-tire truth (imperfect model)", c, {"castor_friction"}, false, true});
+  }
   return v;
 }
 
@@ -142,6 +180,7 @@ TEST(HiddenEffects, DiagnoseFindsTheHiddenEffectAndAddingItBringsTheErrorToTheNo
   wb::DiagnoseOptions add_opt = opt;
   add_opt.max_iterations = kAddIterations;
   add_opt.step_fraction = kAddStepFraction;
+  add_opt.polish_1d = true;  // deck mu on a sliding deck: the cost has a kink at the optimum
   int hits = 0, total = 0;
   for (const auto& hc : cases()) {
     SCOPED_TRACE(hc.name);
@@ -155,8 +194,9 @@ TEST(HiddenEffects, DiagnoseFindsTheHiddenEffectAndAddingItBringsTheErrorToTheNo
       const std::string& want = hc.expected[step];
       const wb::StudyProblem study = wb::build_study(runner, ms, setup);
       const wb::DiagnoseResult d = wb::diagnose(study.problem, opt);
-      std::printf("[hidden] %-52s step %zu: verdict %-26s (expected %s, confidence %.2f)\n", hc.name.c_str(), step + 1,
-                  d.verdict.c_str(), want.c_str(), d.confidence);
+      std::printf("[hidden] %-58s step %zu: verdict %-26s (expected %s, confidence %.2f, n_eff %.0f of %zu%s)\n",
+                  hc.name.c_str(), step + 1, d.verdict.c_str(), want.c_str(), d.confidence, d.effective_samples,
+                  d.samples, d.separable ? "" : ", not separable");
       std::fflush(stdout);
       if (want == "none") {
         EXPECT_EQ(d.verdict, "none") << d.reason;
@@ -168,6 +208,11 @@ TEST(HiddenEffects, DiagnoseFindsTheHiddenEffectAndAddingItBringsTheErrorToTheNo
       EXPECT_EQ(d.candidates.front().name, want);
       case_hit = case_hit && d.verdict == want;
       if (d.candidates.front().name != want) break;
+      if (hc.imperfect) {
+        std::printf("[hidden]     unexplained: %.0f %% of the error (%.0f %% above the noise)\n", 100.0 * d.unexplained_fraction,
+                    100.0 * d.unexplained_excess.value_or(NAN));
+        break;
+      }
       // Add it at its fitted parameters and watch the error fall.
       const wb::CandidateResult& c = d.candidates.front();
       added.push_back({c.name, c.parameters, c.fitted, c.error_reduction, {}});

@@ -1,6 +1,8 @@
 #include "deckhand/workbench/angles.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "deckhand/workbench/measurement.hpp"
 
@@ -29,6 +31,20 @@ std::vector<double> unwrap_deg(std::vector<double> v) {
     have = true;
   }
   return v;
+}
+
+std::vector<double> align_angle_deg(const std::vector<double>& measured, const std::vector<double>& model) {
+  if (measured.size() != model.size()) throw std::invalid_argument("align_angle_deg: length mismatch");
+  std::vector<double> out = unwrap_deg(measured);
+  std::vector<double> d;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    if (std::isfinite(out[i]) && std::isfinite(model[i])) d.push_back(model[i] - out[i]);
+  }
+  if (d.empty()) return out;
+  std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
+  const double turns = std::round((d[d.size() / 2] - wrap_deg(d[d.size() / 2])) / 360.0);
+  for (double& v : out) v += 360.0 * turns;
+  return out;
 }
 
 }  // namespace deckhand::workbench

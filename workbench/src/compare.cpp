@@ -53,12 +53,11 @@ CompareResult compare(const Measurement& measured, const ModelRun& model, const 
     cc.measured = c->values;
     cc.model = std::move(y_model);
     cc.error.resize(cc.measured.size());
-    const bool angle = is_angle_column(c->column);
+    // An angle's error on the circle: the measured series unwrapped and moved onto the
+    // model's branch (angles.hpp), so that metrics and plots see the same difference.
+    if (is_angle_column(c->column)) cc.measured = align_angle_deg(cc.measured, cc.model);
     for (std::size_t i = 0; i < cc.error.size(); ++i) {
       const bool both = std::isfinite(cc.model[i]) && std::isfinite(cc.measured[i]);
-      // An angle's error on the circle; the measured value is moved onto the model's branch
-      // (by whole turns) so that metrics and plots see the same difference.
-      if (both && angle) cc.measured[i] = cc.model[i] - wrap_deg(cc.model[i] - cc.measured[i]);
       cc.error[i] = both ? cc.model[i] - cc.measured[i] : kNaN;
       if (std::isfinite(cc.measured[i]) && !std::isfinite(cc.model[i])) {
         if (cc.model_missing++ == 0) cc.first_missing_s = measured.time_s[i];
@@ -117,6 +116,8 @@ ResidualLayout residual_layout(const Measurement& measured, const CompareResult&
   for (std::size_t ci = 0; ci < baseline.channels.size(); ++ci) {
     const auto& c = baseline.channels[ci];
     layout.columns.push_back(c.column);
+    // Angles: the measured series on the baseline's branch, fixed for every later run.
+    layout.aligned.push_back(is_angle_column(c.column) ? c.measured : std::vector<double>{});
     double sigma = c.metrics.rms;
     if (const auto s = measured.noise_sigma(c.column)) {
       sigma = *s;
@@ -136,20 +137,20 @@ bool weighted_residual(const ResidualLayout& layout, const Measurement& measured
   r.resize(static_cast<Eigen::Index>(layout.entries.size()));
   std::vector<std::vector<double>> model(layout.columns.size());
   std::vector<const Channel*> meas(layout.columns.size(), nullptr);
-  std::vector<bool> circular(layout.columns.size(), false);
+  std::vector<const std::vector<double>*> values(layout.columns.size(), nullptr);
   for (std::size_t c = 0; c < layout.columns.size(); ++c) {
-    circular[c] = is_angle_column(layout.columns[c]);
     model[c] = model_at(run, layout.columns[c], measured.time_s);
     meas[c] = measured.find(layout.columns[c]);
     if (meas[c] == nullptr) return false;
+    values[c] = &meas[c]->values;
+    if (c < layout.aligned.size() && !layout.aligned[c].empty()) values[c] = &layout.aligned[c];
   }
   for (std::size_t e = 0; e < layout.entries.size(); ++e) {
     const auto& en = layout.entries[e];
     if (model[en.channel].empty()) return false;
     const double ym = model[en.channel][en.sample];
     if (!std::isfinite(ym)) return false;
-    const double d = ym - meas[en.channel]->values[en.sample];
-    r(static_cast<Eigen::Index>(e)) = (circular[en.channel] ? wrap_deg(d) : d) / en.sigma;
+    r(static_cast<Eigen::Index>(e)) = (ym - (*values[en.channel])[en.sample]) / en.sigma;
   }
   return true;
 }

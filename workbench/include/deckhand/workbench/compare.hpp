@@ -9,8 +9,8 @@
 // channel's noise sigma from the sidecar, else its RMS error (so each channel weighs
 // about equally when the noise is unknown).
 // Angle channels (angles.hpp: heading, castor, deck attitude) are resampled on the unwrapped
-// model angle and their error is the difference wrapped to (-180, 180]; in
-// ChannelComparison::measured such a value is moved by whole turns onto the model's branch.
+// model angle and compared with the measured series unwrapped and moved by whole turns onto
+// the model's branch (ChannelComparison::measured holds that series).
 #pragma once
 
 #include <Eigen/Dense>
@@ -84,6 +84,9 @@ struct ResidualLayout {
     double sigma;
   };
   std::vector<std::string> columns;   // channel columns, by index
+  // Per column: for an angle the measured series unwrapped onto the baseline model's branch
+  // (angles.hpp; the residual of every run is taken against it), else empty.
+  std::vector<std::vector<double>> aligned;
   std::vector<Entry> entries;
   bool noise_known = true;            // false if any channel's sigma had to be estimated
 };

@@ -109,6 +109,11 @@ struct DiagnoseOptions {
   bool effective_samples = true;       // n_eff from the residual autocorrelation (false: n)
   double signature_fraction = 0.7;     // local candidates must explain this much of their channel's excess
   double separable_delta_bic = 6.0;    // runner-up within this dBIC of the verdict: not separable
+  // One-parameter candidates: after the LM fit, a derivative-free polish (bracket, then
+  // golden section) of at most polish_evaluations runs. For fits to convergence (adding an
+  // effect), where the cost may have a kink at the optimum (deck friction on a sliding deck).
+  bool polish_1d = false;
+  int polish_evaluations = 24;
 };
 
 struct ConfoundedPair {
