@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "deckhand/workbench/angles.hpp"
 #include "deckhand/workbench/resample.hpp"
 
 namespace deckhand::workbench {
@@ -18,7 +19,8 @@ std::vector<double> model_at(const ModelRun& run, const std::string& column, con
   if (it->second.size() != run.time_s.size()) {
     throw std::invalid_argument("model run: channel '" + column + "' length differs from time_s");
   }
-  return resample_linear(TimeSeries{run.time_s, it->second}, t);
+  const TimeSeries series{run.time_s, it->second};
+  return is_angle_column(column) ? resample_angle_deg(series, t) : resample_linear(series, t);
 }
 
 // Model kinematics if the model has them, else the measured channel, else empty.
@@ -51,8 +53,12 @@ CompareResult compare(const Measurement& measured, const ModelRun& model, const 
     cc.measured = c->values;
     cc.model = std::move(y_model);
     cc.error.resize(cc.measured.size());
+    // An angle's error on the circle: the measured series unwrapped and moved onto the
+    // model's branch (angles.hpp), so that metrics and plots see the same difference.
+    if (is_angle_column(c->column)) cc.measured = align_angle_deg(cc.measured, cc.model);
     for (std::size_t i = 0; i < cc.error.size(); ++i) {
-      cc.error[i] = (std::isfinite(cc.model[i]) && std::isfinite(cc.measured[i])) ? cc.model[i] - cc.measured[i] : kNaN;
+      const bool both = std::isfinite(cc.model[i]) && std::isfinite(cc.measured[i]);
+      cc.error[i] = both ? cc.model[i] - cc.measured[i] : kNaN;
       if (std::isfinite(cc.measured[i]) && !std::isfinite(cc.model[i])) {
         if (cc.model_missing++ == 0) cc.first_missing_s = measured.time_s[i];
       }
@@ -110,6 +116,8 @@ ResidualLayout residual_layout(const Measurement& measured, const CompareResult&
   for (std::size_t ci = 0; ci < baseline.channels.size(); ++ci) {
     const auto& c = baseline.channels[ci];
     layout.columns.push_back(c.column);
+    // Angles: the measured series on the baseline's branch, fixed for every later run.
+    layout.aligned.push_back(is_angle_column(c.column) ? c.measured : std::vector<double>{});
     double sigma = c.metrics.rms;
     if (const auto s = measured.noise_sigma(c.column)) {
       sigma = *s;
@@ -129,17 +137,20 @@ bool weighted_residual(const ResidualLayout& layout, const Measurement& measured
   r.resize(static_cast<Eigen::Index>(layout.entries.size()));
   std::vector<std::vector<double>> model(layout.columns.size());
   std::vector<const Channel*> meas(layout.columns.size(), nullptr);
+  std::vector<const std::vector<double>*> values(layout.columns.size(), nullptr);
   for (std::size_t c = 0; c < layout.columns.size(); ++c) {
     model[c] = model_at(run, layout.columns[c], measured.time_s);
     meas[c] = measured.find(layout.columns[c]);
     if (meas[c] == nullptr) return false;
+    values[c] = &meas[c]->values;
+    if (c < layout.aligned.size() && !layout.aligned[c].empty()) values[c] = &layout.aligned[c];
   }
   for (std::size_t e = 0; e < layout.entries.size(); ++e) {
     const auto& en = layout.entries[e];
     if (model[en.channel].empty()) return false;
     const double ym = model[en.channel][en.sample];
     if (!std::isfinite(ym)) return false;
-    r(static_cast<Eigen::Index>(e)) = (ym - meas[en.channel]->values[en.sample]) / en.sigma;
+    r(static_cast<Eigen::Index>(e)) = (ym - (*values[en.channel])[en.sample]) / en.sigma;
   }
   return true;
 }

@@ -8,6 +8,9 @@
 // The worst windows use the per-sample energy density sum_c (e_c / s_c)^2, with s_c the
 // channel's noise sigma from the sidecar, else its RMS error (so each channel weighs
 // about equally when the noise is unknown).
+// Angle channels (angles.hpp: heading, castor, deck attitude) are resampled on the unwrapped
+// model angle and compared with the measured series unwrapped and moved by whole turns onto
+// the model's branch (ChannelComparison::measured holds that series).
 #pragma once
 
 #include <Eigen/Dense>
@@ -33,7 +36,7 @@ struct ModelRun {
 struct ChannelComparison {
   std::string column;
   std::string unit;
-  std::vector<double> measured;       // at the measurement times (NaN = not measured)
+  std::vector<double> measured;       // at the measurement times (NaN = not measured; angles on the model's branch)
   std::vector<double> model;          // resampled (NaN = outside the model's range / gap)
   std::vector<double> error;          // model - measured (NaN where either is missing)
   ChannelMetrics metrics;
@@ -81,6 +84,9 @@ struct ResidualLayout {
     double sigma;
   };
   std::vector<std::string> columns;   // channel columns, by index
+  // Per column: for an angle the measured series unwrapped onto the baseline model's branch
+  // (angles.hpp; the residual of every run is taken against it), else empty.
+  std::vector<std::vector<double>> aligned;
   std::vector<Entry> entries;
   bool noise_known = true;            // false if any channel's sigma had to be estimated
 };
