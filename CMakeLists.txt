@@ -76,6 +76,7 @@ add_subdirectory(rsd_controller)
 add_subdirectory(launch)
 add_subdirectory(workbench)
 add_subdirectory(recorder)
+add_subdirectory(station)
 add_subdirectory(cli)
 add_subdirectory(interop)
 # Layering (style.md 2): physics and tire model libraries never link the DDS transport or

@@ -28,6 +28,10 @@ PACKAGES=(
   openssl
   # fuzzing the input readers (scripts/fuzz.sh): clang with libFuzzer and the sanitizer runtimes
   clang libclang-rt-14-dev
+  # the operator-training web station (station/): Boost.Beast (HTTP + WebSocket, header-only,
+  # in libboost-dev with Boost.Asio) serves the page and streams state; Debian's chromium runs
+  # the station's real-browser test headless (skipped where absent)
+  libboost-dev chromium
 )
 # The independent MCAP check (tests/recorder/js) reads recordings with the npm package @mcap/core
 # under Node.js: Debian's nodejs and npm, unless a Node.js (with its own npm) is installed already.
@@ -40,6 +44,7 @@ fi
 # The pinned npm packages of that check (package-lock.json), after the system packages.
 install_npm_packages() {
   bash "$(dirname "$0")/../tests/recorder/js/install.sh"
+  bash "$(dirname "$0")/../tests/station/browser/install.sh"
 }
 
 missing=()

@@ -1,0 +1,145 @@
+// Drives Debian's chromium headless (puppeteer-core) through the station page against a live
+// simulation (started by station_browser_test.cpp). Exits 0 when every check passed; prints
+// one line per check. Screenshots into --artefacts.
+//   node station_browser_test.mjs --port P --token-port P2 --chromium PATH --artefacts DIR --scores DIR
+import fs from 'node:fs';
+import path from 'node:path';
+import puppeteer from 'puppeteer-core';
+
+const args = Object.fromEntries(process.argv.slice(2).reduce((a, v, i, all) => (i % 2 ? a : [...a, [v.replace(/^--/, ''), all[i + 1]]]), []));
+const base = `http://127.0.0.1:${args.port}/`;
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+let failed = 0;
+function check(ok, what, detail) {
+  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}${detail ? ': ' + detail : ''}`);
+  if (!ok) failed++;
+  return ok;
+}
+async function waitFor(page, fn, arg, timeoutMs, what) {
+  try {
+    await page.waitForFunction(fn, { timeout: timeoutMs, polling: 50 }, arg);
+    return true;
+  } catch (e) {
+    check(false, what, 'timed out after ' + timeoutMs + ' ms');
+    return false;
+  }
+}
+const frame = (page) => page.evaluate(() => {
+  const f = window.deckhandStation.state.frame;
+  return f ? { t: f.vs.stamp.sim_time_s, claw_x: f.vs.claw_x_m, claw_y: f.vs.claw_y_m, mu: f.vs.wheels.map((w) => w.mu),
+    cvx: f.rsd ? f.rsd.carriage_vx_mps : NaN, cvy: f.rsd ? f.rsd.carriage_vy_mps : NaN, control: f.control,
+    health: f.health } : null;
+});
+
+const browser = await puppeteer.launch({
+  executablePath: args.chromium,
+  headless: true,
+  args: ['--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage', '--no-first-run', '--window-size=1200,1000'],
+  defaultViewport: { width: 1150, height: 1000 },
+});
+const consoleErrors = [];
+try {
+  const page = await browser.newPage();
+  page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warn') consoleErrors.push(m.type() + ': ' + m.text()); });
+  page.on('pageerror', (e) => consoleErrors.push('page error: ' + e.message));
+  page.on('requestfailed', (r) => consoleErrors.push('request failed: ' + r.url()));
+  const t0 = Date.now();
+  await page.goto(base, { waitUntil: 'load' });
+
+  // 1. live state updates
+  if (await waitFor(page, () => window.deckhandStation.drawnFrames > 5 && window.deckhandStation.state.frame.vs, null, 15000, 'state frames arrive')) {
+    const a = await frame(page);
+    await sleep(500);
+    const b = await frame(page);
+    check(b.t > a.t + 0.2, 'live state updates (sim time advances)', `${a.t.toFixed(3)} -> ${b.t.toFixed(3)} s`);
+    const fps = await page.evaluate(async () => { const n0 = window.deckhandStation.drawnFrames; await new Promise((r) => setTimeout(r, 1000)); return window.deckhandStation.drawnFrames - n0; });
+    check(fps >= 15 && fps <= 70, 'display rate', fps + ' frames drawn per second');
+    check(b.health !== null, 'Health shown', b.health ? 'frames ' + b.health.frames : 'none');
+  }
+  await page.screenshot({ path: path.join(args.artefacts, 'live_view.png') });
+
+  // 2. take control; a key press moves the claw in the simulation; release holds
+  await page.click('#take');
+  await waitFor(page, () => { const c = window.deckhandStation.state.frame.control; return c.holder_session === window.deckhandStation.state.session; }, null, 3000, 'control taken');
+  const before = await frame(page);
+  check(before.control.holder === 'trainee', 'controller shown', String(before.control.holder));
+  await page.keyboard.down('ArrowUp');
+  await sleep(1200);
+  const moving = await frame(page);
+  await page.screenshot({ path: path.join(args.artefacts, 'after_move.png') });
+  await page.keyboard.up('ArrowUp');
+  check(moving.claw_x - before.claw_x > 0.08, 'ArrowUp moves the claw forward in the simulation',
+    `claw x ${before.claw_x.toFixed(3)} -> ${moving.claw_x.toFixed(3)} m, carriage vx ${moving.cvx.toFixed(3)} m/s`);
+  check(Math.abs(moving.claw_y - before.claw_y) < 0.01, 'ArrowUp does not move the claw sideways', `dy ${(moving.claw_y - before.claw_y).toFixed(4)} m`);
+  await sleep(600);
+  const released = await frame(page);
+  await sleep(1000);
+  const held = await frame(page);
+  check(Math.abs(held.claw_x - released.claw_x) < 0.01 && released.control.cmd.hold, 'releasing the key holds the carriage',
+    `claw x ${released.claw_x.toFixed(4)} -> ${held.claw_x.toFixed(4)} m over 1 s; command hold ${released.control.cmd.hold}`);
+
+  // 3. emergency stop while the key is still held
+  await page.keyboard.down('ArrowRight');
+  await sleep(700);
+  const sideways = await frame(page);
+  check(sideways.cvy > 0.05, 'ArrowRight drives the carriage to starboard', `vy ${sideways.cvy.toFixed(3)} m/s`);
+  await page.click('#estop');
+  await sleep(600);
+  const stopped1 = await frame(page);
+  await sleep(600);
+  const stopped2 = await frame(page);
+  await page.keyboard.up('ArrowRight');
+  check(stopped2.control.estop && Math.hypot(stopped2.cvx, stopped2.cvy) < 0.01 && Math.abs(stopped2.claw_y - stopped1.claw_y) < 0.01,
+    'emergency stop stops the carriage (key still held)',
+    `|v| ${Math.hypot(stopped2.cvx, stopped2.cvy).toFixed(4)} m/s, claw y ${stopped1.claw_y.toFixed(4)} -> ${stopped2.claw_y.toFixed(4)} m`);
+  await page.click('#estop-clear');
+  await waitFor(page, () => !window.deckhandStation.state.frame.control.estop, null, 2000, 'emergency stop cleared');
+
+  // 4. a bad command from the browser is refused with a clear error (and changes nothing)
+  const x0 = (await frame(page)).claw_x;
+  await page.evaluate(() => window.deckhandStation.state.ws.send(JSON.stringify({ type: 'drive', vx_mps: 99, vy_mps: 0 })));
+  await waitFor(page, () => [...document.querySelectorAll('#log li.error')].some((li) => li.textContent.includes("'vx_mps' = 99 is outside")), null, 2000, 'bad command refused with a clear error');
+  await sleep(300);
+  check(Math.abs((await frame(page)).claw_x - x0) < 0.005, 'the refused command did not move the claw');
+
+  // 5. instructor: wet deck -> the simulation reports the new deck mu
+  const dry = (await frame(page)).mu;
+  await page.click('#wet');
+  const wetOk = await waitFor(page, () => window.deckhandStation.state.frame.vs.wheels.every((w) => Math.abs(w.mu - 0.3) < 1e-9), null, 3000, 'wet deck reaches the simulation');
+  if (wetOk) check(true, 'wet deck changes the deck mu sim_core reports', `mu ${dry.map((m) => m.toFixed(2))} -> 0.30`);
+  await sleep(300);
+  await page.screenshot({ path: path.join(args.artefacts, 'wet_deck.png') });
+
+  // 6. mark and end the run: the score is shown and saved
+  await page.click('#mark');
+  await page.click('#endrun');
+  if (await waitFor(page, () => document.querySelector('#score').textContent.includes('ENDED'), null, 3000, 'score shown at the end of the run')) {
+    const saved = await page.evaluate(() => window.deckhandStation.state.lastScore);
+    check(saved && saved.saved_to && fs.existsSync(saved.saved_to), 'score saved as JSON', saved && saved.saved_to);
+    if (saved && saved.saved_to) {
+      const j = JSON.parse(fs.readFileSync(saved.saved_to, 'utf8'));
+      check(j.peak_probe_force_N > 0 && j.limits.length === 3 && j.marks.length === 1, 'saved score has peak, limits and the mark',
+        `peak ${j.peak_probe_force_N.toFixed(0)} N, marks ${j.marks.length}`);
+    }
+  }
+  await page.screenshot({ path: path.join(args.artefacts, 'score.png') });
+  await page.click('#release');
+
+  // 7. a station that requires its token: watching works, commands without it are refused
+  const p2 = await browser.newPage();
+  p2.on('pageerror', (e) => consoleErrors.push('page error (token page): ' + e.message));
+  await p2.goto(`http://127.0.0.1:${args['token-port']}/`, { waitUntil: 'load' });
+  await waitFor(p2, () => window.deckhandStation.state.hello && window.deckhandStation.drawnFrames > 2, null, 10000, 'token station shows the state');
+  await p2.click('#start');
+  await waitFor(p2, () => [...document.querySelectorAll('#log li.error')].some((li) => li.textContent.includes('command refused') && li.textContent.includes('token')), null, 3000, 'command without the token refused');
+  check((await p2.evaluate(() => window.deckhandStation.state.authorized)) === false, 'session without the token is not authorized');
+  await p2.close();
+
+  check(consoleErrors.length === 0, 'no console errors or warnings', consoleErrors.join(' | '));
+  console.log(`browser test took ${((Date.now() - t0) / 1000).toFixed(1)} s`);
+} catch (e) {
+  check(false, 'browser test ran', e.stack);
+} finally {
+  await browser.close();
+}
+process.exit(failed ? 1 : 0);
