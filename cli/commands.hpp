@@ -9,6 +9,7 @@ void add_tire_commands(CLI::App& app);   // tire_commands.cpp
 void add_run_command(CLI::App& app);     // run_command.cpp
 void add_workbench_commands(CLI::App& app);  // workbench_commands.cpp: compare, diagnose, synth
 void add_launch_command(CLI::App& app);      // launch_command.cpp: the distributed system on this host
+void add_station_command(CLI::App& app);     // launch_command.cpp: the web station with the simulation
 void add_mcap_commands(CLI::App& app);       // mcap_commands.cpp: mcap info, mcap recover
 void add_control_command(CLI::App& app);     // control_command.cpp: SimControl to a running sim_core
 

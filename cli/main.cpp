@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
   cli::add_run_command(app);
   cli::add_workbench_commands(app);
   cli::add_launch_command(app);
+  cli::add_station_command(app);
   cli::add_mcap_commands(app);
   cli::add_control_command(app);
   try {

@@ -69,11 +69,17 @@ int run_launch(const LaunchOptions& o, const std::atomic<bool>& stop) {
     if (o.controller != "operator") ctl.args.push_back("--quiet");
     ctl_pid = set.start(ctl);
   }
+  pid_t station_pid = -1;
+  if (o.station) {
+    ProcessSpec st{"station", exe("station"), {o.scenario}, env, log("station"), "stdout"};
+    st.args.insert(st.args.end(), o.station_args.begin(), o.station_args.end());
+    station_pid = set.start(st);
+  }
   ProcessSpec core{"sim_core", exe("sim_core"), {o.scenario, "--mode", o.mode, "--quiet"}, env, log("sim_core"), "stdout"};
   if (o.duration_s) core.args.insert(core.args.end(), {"--duration", fmt::format("{}", *o.duration_s)});
   if (o.frame_hz) core.args.insert(core.args.end(), {"--frame-hz", fmt::format("{}", *o.frame_hz)});
   if (!o.out_csv.empty()) core.args.insert(core.args.end(), {"--out", o.out_csv});
-  if (o.controller != "none") core.args.push_back("--external-rsd");
+  if (o.controller != "none" || o.station) core.args.push_back("--external-rsd");
   if (!o.tire_model.empty()) core.args.insert(core.args.end(), {"--tire-model", o.tire_model});
   if (!o.effects.empty()) core.args.insert(core.args.end(), {"--effects", o.effects});
   core.args.insert(core.args.end(), o.core_args.begin(), o.core_args.end());
@@ -114,7 +120,7 @@ int run_launch(const LaunchOptions& o, const std::atomic<bool>& stop) {
       rc = (e && e->ok()) ? 0 : 2;
       break;
     }
-    for (pid_t helper : {ts_pid, ctl_pid}) {
+    for (pid_t helper : {ts_pid, ctl_pid, station_pid}) {
       if (helper < 0) continue;
       const ProcessExit he = set.poll(helper);
       if (he.exited) {

@@ -204,7 +204,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
         std::piecewise_construct, std::make_tuple(std::move(body)), std::make_tuple(http::status::ok, req_.version()));
     res->set(http::field::content_type, mime_type(file));
     res->set(http::field::cache_control, "no-cache");
-    res->set(http::field::content_security_policy,
+    res->set("Content-Security-Policy",
              "default-src 'self'; connect-src 'self' ws: wss:; img-src 'self' data:; style-src 'self'");
     res->keep_alive(req_.keep_alive());
     res->prepare_payload();

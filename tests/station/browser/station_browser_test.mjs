@@ -96,11 +96,15 @@ try {
   await waitFor(page, () => !window.deckhandStation.state.frame.control.estop, null, 2000, 'emergency stop cleared');
 
   // 4. a bad command from the browser is refused with a clear error (and changes nothing)
-  const x0 = (await frame(page)).claw_x;
+  const f0 = await frame(page);
+  const x0 = f0.claw_x;
   await page.evaluate(() => window.deckhandStation.state.ws.send(JSON.stringify({ type: 'drive', vx_mps: 99, vy_mps: 0 })));
   await waitFor(page, () => [...document.querySelectorAll('#log li.error')].some((li) => li.textContent.includes("'vx_mps' = 99 is outside")), null, 2000, 'bad command refused with a clear error');
-  await sleep(300);
-  check(Math.abs((await frame(page)).claw_x - x0) < 0.005, 'the refused command did not move the claw');
+  await sleep(700);  // Health comes every 0.25 s
+  const f1 = await frame(page);
+  check(Math.abs(f1.claw_x - x0) < 0.005, 'the refused command did not move the claw');
+  check(f1.health.rejected_samples === f0.health.rejected_samples, 'the refused command never reached sim_core (its rejected-sample count is unchanged)',
+    `${f0.health.rejected_samples} -> ${f1.health.rejected_samples}`);
 
   // 5. instructor: wet deck -> the simulation reports the new deck mu
   const dry = (await frame(page)).mu;

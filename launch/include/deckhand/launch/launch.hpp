@@ -2,7 +2,7 @@
 // RSD controller if asked), then sim_core, all in one DDS domain on this host (loopback and
 // shared memory), shows the core's progress from its Health topic (sim time, frame statistics,
 // degraded flags) once a second, and stops everything cleanly when the scenario ends or on
-// SIGINT/SIGTERM, leaving no shared-memory files behind (ProcessSet). The run is written by
+// SIGINT/SIGTERM (with --station also the web station, which prints its URL), leaving no shared-memory files behind (ProcessSet). The run is written by
 // sim_core as a measurement CSV + sidecar (--out), so the workbench compares it as a batch run.
 #pragma once
 
@@ -26,6 +26,10 @@ struct LaunchOptions {
   std::vector<std::string> core_args;     // passed to sim_core as they are
   bool progress = true;
   std::string log_dir;                    // empty: children write to this terminal
+  // The operator-training station (station/README.md): started with the rest, in the same
+  // domain; with controller "none" it is the RSD controller (sim_core gets --external-rsd).
+  bool station = false;
+  std::vector<std::string> station_args;  // passed to the station as they are (--port, --address, ...)
 };
 
 // Runs the system; returns the process exit code (sim_core's; 2 if a process failed to start
