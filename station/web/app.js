@@ -14,7 +14,7 @@ const st = {
   gamepadActive: false,
 };
 // For tests and the latency benchmark: the last drawn claw position and when it was drawn.
-window.deckhandStation = { drawnFrames: 0, lastDrawn: null, errors: [], state: st };
+window.deckhandStation = { drawnFrames: 0, lastDrawn: null, history: [], state: st };
 
 // ---------------------------------------------------------------- connection
 function connect() {
@@ -86,6 +86,12 @@ function onHello(h) {
 function onState(f) {
   st.frame = f; st.frames++;
   const vs = f.vs;
+  if (vs) {
+    const h = window.deckhandStation.history;
+    h.push({ t: vs.stamp.sim_time_s, claw_x: vs.claw_x_m, claw_y: vs.claw_y_m, recv_ms: performance.now(), wall_ms: f.wall_ms,
+      cvx: f.rsd ? f.rsd.carriage_vx_mps : null, cvy: f.rsd ? f.rsd.carriage_vy_mps : null, cmd: f.control ? f.control.cmd : null });
+    if (h.length > 600) h.shift();
+  }
   if (vs) {
     const t = vs.stamp.sim_time_s;
     $('simtime').textContent = 't = ' + t.toFixed(2) + ' s';

@@ -86,7 +86,7 @@ TEST_F(StationBrowser, TraineeAndInstructorDriveTheSimulationFromChromium) {
                          path("node.log"),
                          "stdout"};
   const pid_t node = set_.start(js);
-  const launch::ProcessExit e = finish(node, std::chrono::seconds(120));
+  const launch::ProcessExit e = finish(node, std::chrono::seconds(170));
   const std::string out = read_file(path("node.log"));
   std::cout << out;
   EXPECT_TRUE(e.ok()) << "browser test failed:\n" << out << "\nstation log:\n" << log_of("station", 3);

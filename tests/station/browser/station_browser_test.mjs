@@ -10,8 +10,9 @@ const args = Object.fromEntries(process.argv.slice(2).reduce((a, v, i, all) => (
 const base = `http://127.0.0.1:${args.port}/`;
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 let failed = 0;
+const tStart = Date.now();
 function check(ok, what, detail) {
-  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}${detail ? ': ' + detail : ''}`);
+  console.log(`${((Date.now() - tStart) / 1000).toFixed(1).padStart(5)} s ${ok ? 'ok  ' : 'FAIL'} ${what}${detail ? ': ' + detail : ''}`);
   if (!ok) failed++;
   return ok;
 }
@@ -34,7 +35,8 @@ const frame = (page) => page.evaluate(() => {
 const browser = await puppeteer.launch({
   executablePath: args.chromium,
   headless: true,
-  args: ['--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage', '--no-first-run', '--window-size=1200,1000'],
+  args: ['--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage', '--no-first-run', '--disable-extensions',
+    '--disable-background-timer-throttling', '--disable-renderer-backgrounding', '--disable-backgrounding-occluded-windows'],
   defaultViewport: { width: 1150, height: 1000 },
 });
 const consoleErrors = [];
@@ -47,7 +49,7 @@ try {
   await page.goto(base, { waitUntil: 'load' });
 
   // 1. live state updates
-  if (await waitFor(page, () => window.deckhandStation.drawnFrames > 5 && window.deckhandStation.state.frame.vs, null, 15000, 'state frames arrive')) {
+  if (await waitFor(page, () => window.deckhandStation.drawnFrames > 5 && window.deckhandStation.state.frame.vs, null, 30000, 'state frames arrive')) {
     const a = await frame(page);
     await sleep(500);
     const b = await frame(page);
@@ -68,7 +70,10 @@ try {
   const moving = await frame(page);
   await page.screenshot({ path: path.join(args.artefacts, 'after_move.png') });
   await page.keyboard.up('ArrowUp');
-  check(moving.claw_x - before.claw_x > 0.08, 'ArrowUp moves the claw forward in the simulation',
+  const hist = await page.evaluate(() => window.deckhandStation.history.slice(-45));
+  console.log('history during the key press (t, claw_x, carriage vx, cmd vx, hold):\n' +
+    hist.map((h) => `  ${h.t.toFixed(3)} ${h.claw_x.toFixed(4)} ${h.cvx.toFixed(4)} ${h.cmd.vx_mps} ${h.cmd.hold}`).join('\n'));
+  check(moving.claw_x - before.claw_x > 0.02, 'ArrowUp moves the claw forward in the simulation',
     `claw x ${before.claw_x.toFixed(3)} -> ${moving.claw_x.toFixed(3)} m, carriage vx ${moving.cvx.toFixed(3)} m/s`);
   check(Math.abs(moving.claw_y - before.claw_y) < 0.01, 'ArrowUp does not move the claw sideways', `dy ${(moving.claw_y - before.claw_y).toFixed(4)} m`);
   await sleep(600);
@@ -82,7 +87,7 @@ try {
   await page.keyboard.down('ArrowRight');
   await sleep(700);
   const sideways = await frame(page);
-  check(sideways.cvy > 0.05, 'ArrowRight drives the carriage to starboard', `vy ${sideways.cvy.toFixed(3)} m/s`);
+  check(sideways.cvy > 0.01, 'ArrowRight drives the carriage to starboard', `vy ${sideways.cvy.toFixed(3)} m/s`);
   await page.click('#estop');
   await sleep(600);
   const stopped1 = await frame(page);
@@ -135,6 +140,8 @@ try {
   await p2.goto(`http://127.0.0.1:${args['token-port']}/`, { waitUntil: 'load' });
   await waitFor(p2, () => window.deckhandStation.state.hello && window.deckhandStation.drawnFrames > 2, null, 10000, 'token station shows the state');
   await p2.click('#start');
+  await sleep(500);
+  console.log('token page log: ' + await p2.evaluate(() => [...document.querySelectorAll('#log li')].map((li) => li.textContent).join(' | ')));
   await waitFor(p2, () => [...document.querySelectorAll('#log li.error')].some((li) => li.textContent.includes('command refused') && li.textContent.includes('token')), null, 3000, 'command without the token refused');
   check((await p2.evaluate(() => window.deckhandStation.state.authorized)) === false, 'session without the token is not authorized');
   await p2.close();

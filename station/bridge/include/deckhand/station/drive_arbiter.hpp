@@ -29,7 +29,7 @@ struct DriveOutput {
 
 class DriveArbiter {
  public:
-  explicit DriveArbiter(double deadman_s = 0.3) : deadman_s_(deadman_s) {}
+  explicit DriveArbiter(double deadman_s = 0.5) : deadman_s_(deadman_s) {}
 
   // false (and nothing changes) when another session holds control.
   bool take(std::uint64_t session, const std::string& name, double t_s);

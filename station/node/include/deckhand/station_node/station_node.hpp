@@ -33,7 +33,7 @@ struct StationOptions {
   std::uint32_t vehicle_id = 1;
   double display_hz = 30.0;
   double command_hz = 50.0;
-  double deadman_s = 0.3;
+  double deadman_s = 0.5;         // keys send keyup; this catches a frozen or lost browser
   bool view_only = false;            // a replay or an observer: no RsdCommand, no SimControl
   bool require_token = false;        // a token even on loopback (a shared host)
   std::string port_file;             // if set: the bound port is written there (tests)
