@@ -14,7 +14,7 @@ const st = {
   gamepadActive: false,
 };
 // For tests and the latency benchmark: the last drawn claw position and when it was drawn.
-window.deckhandStation = { drawnFrames: 0, lastDrawn: null, history: [], state: st };
+window.deckhandStation = { drawnFrames: 0, lastDrawn: null, history: [], bytesReceived: 0, keyDownAt: null, state: st };
 
 // ---------------------------------------------------------------- connection
 function connect() {
@@ -30,6 +30,7 @@ function connect() {
     setTimeout(connect, 1000);
   };
   ws.onmessage = (ev) => {
+    window.deckhandStation.bytesReceived += ev.data.length;
     let m;
     try { m = JSON.parse(ev.data); } catch (e) { log('bad message from the station', true); return; }
     if (m.type === 'hello') onHello(m);
@@ -108,14 +109,18 @@ function onState(f) {
     $('castor').textContent = (vs.castor_rad * DEG).toFixed(1);
     $('heading').textContent = (vs.heading_rad * DEG).toFixed(2);
   }
-  showHealth(f.health, vs);
+  showHealth(f.health, vs, f.vs_age_s);
   showControl(f.control);
   showLiveScore(f.run);
   draw();
 }
 
-function showHealth(h, vs) {
+function showHealth(h, vs, age) {
   const el = $('health');
+  if (age !== null && age > 1.0) {
+    el.textContent = 'NO DATA: no VehicleState from sim_core for ' + age.toFixed(0) + ' s (simulation ended or lost)';
+    el.className = 'health degraded'; return;
+  }
   if (!h) { el.textContent = 'Health: no Health from sim_core yet'; el.className = 'health degraded'; return; }
   const names = h.degraded_names.length ? 'DEGRADED: ' + h.degraded_names.join(', ') : 'ok';
   el.textContent = 'Health ' + names + ' · frames ' + h.frames + ' · deadline misses ' + h.deadline_misses +
@@ -358,7 +363,11 @@ document.addEventListener('keydown', (e) => {
   if (e.code === 'Space') { e.preventDefault(); send({ type: 'estop', on: true }); return; }
   if (e.code === 'KeyL' && !e.repeat) { $('taillock').checked = !$('taillock').checked; sendDrive(); return; }
   if (e.code === 'KeyM' && !e.repeat) { mark(); return; }
-  if (KEYS[e.code]) { e.preventDefault(); const was = st.keys.has(e.code); st.keys.add(e.code); if (!was) sendDrive(); }
+  if (KEYS[e.code]) {
+    e.preventDefault();
+    const was = st.keys.has(e.code); st.keys.add(e.code);
+    if (!was) { window.deckhandStation.keyDownAt = performance.now(); sendDrive(); }
+  }
 });
 document.addEventListener('keyup', (e) => { if (KEYS[e.code]) { st.keys.delete(e.code); sendDrive(); } });
 window.addEventListener('blur', () => { st.keys.clear(); sendDrive(); });

@@ -36,6 +36,7 @@ using Clock = std::chrono::steady_clock;
 
 constexpr double kMinScoredRun_s = 0.5;  // shorter runs (a reset right after a reset) are not scored
 constexpr const char* kSource = "station";
+constexpr double kOtherControllerWindow_s = 0.5;  // another RsdCommand writer this recent is "commanding"
 
 double now_s() { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); }
 double wall_ms() {
@@ -74,6 +75,7 @@ struct Shared {
   bool have_vs = false, have_rs = false, have_tf = false, have_health = false;
   double window_peak_probe_N = 0.0;   // largest |probe force| since the last display frame
   std::uint64_t vs_received = 0;
+  double vs_seen_s = -1e300;          // steady clock of the newest VehicleState
   // Other controllers seen on RsdCommand (not this station).
   std::string other_source;
   double other_seen_s = -1e300;
@@ -272,8 +274,17 @@ int run_station(const StationOptions& o_in, const std::atomic<bool>& stop) {
       return;
     }
     if (const auto* tc = std::get_if<station::TakeControl>(&bc)) {
+      std::string other;
+      {
+        std::lock_guard<std::mutex> lk(sh.m);
+        if (t - sh.other_seen_s < kOtherControllerWindow_s) other = sh.other_source;
+      }
       std::lock_guard<std::mutex> lk(arb_m);
-      if (!arbiter.take(session, tc->name, t)) {
+      if (!other.empty() && arbiter.holder() != session) {
+        // sim_core merges several writers newest-wins: never mix the station's commands with another's.
+        reply(session, {{"type", "error"},
+                        {"message", "command refused: " + other + " is commanding this vehicle; stop it first (one controller at a time)"}});
+      } else if (!arbiter.take(session, tc->name, t)) {
         reply(session, {{"type", "error"}, {"message", "command refused: " + arbiter.holder_name() + " holds control"}});
       } else {
         reply(session, {{"type", "ack"}, {"what", "take_control"}});
@@ -340,6 +351,7 @@ int run_station(const StationOptions& o_in, const std::atomic<bool>& stop) {
         sh.vs = s;
         sh.have_vs = true;
         ++sh.vs_received;
+        sh.vs_seen_s = now_s();
         const double probe = std::hypot(s.probe_fx_N(), s.probe_fy_N());
         sh.window_peak_probe_N = std::max(sh.window_peak_probe_N, probe);
         if (sh.run_active) {
@@ -473,7 +485,7 @@ int run_station(const StationOptions& o_in, const std::atomic<bool>& stop) {
       next += period;
       std::this_thread::sleep_until(next);
       bool have_vs, have_rs, have_tf, have_health, run_active;
-      double peak, other_age;
+      double peak, other_age, vs_age;
       std::string other, scen;
       std::uint64_t received;
       json live;
@@ -493,6 +505,7 @@ int run_station(const StationOptions& o_in, const std::atomic<bool>& stop) {
         other = sh.other_source;
         other_age = now_s() - sh.other_seen_s;
         received = sh.vs_received;
+        vs_age = now_s() - sh.vs_seen_s;
         run_active = sh.run_active;
         scen = sh.scenario_name;
         if (run_active) live = station::to_json(sh.scorer.score());
@@ -510,10 +523,11 @@ int run_station(const StationOptions& o_in, const std::atomic<bool>& stop) {
                    {"cmd", {{"vx_mps", out.vx_mps}, {"vy_mps", out.vy_mps}, {"hold", out.hold}}},
                    {"deadman_tripped", out.deadman_tripped},
                    {"tail_wheel_lock", out.tail_wheel_lock},
-                   {"other_controller", other_age < 1.0 ? json(other) : json()},
+                   {"other_controller", other_age < kOtherControllerWindow_s ? json(other) : json()},
                    {"conditions", cond.set}};
       }
-      json frame = {{"type", "state"}, {"wall_ms", wall_ms()}, {"samples", received}, {"scenario", scen}};
+      json frame = {{"type", "state"}, {"wall_ms", wall_ms()}, {"samples", received}, {"scenario", scen},
+                    {"vs_age_s", have_vs ? json(vs_age) : json()}};
       frame["vs"] = have_vs ? station::to_json(vs) : json();
       frame["rsd"] = have_rs ? station::to_json(rs) : json();
       frame["tires"] = have_tf ? station::to_json(tf) : json();

@@ -49,7 +49,7 @@ try {
   page.on('pageerror', (e) => consoleErrors.push('page error: ' + e.message));
   page.on('requestfailed', (r) => consoleErrors.push('request failed: ' + r.url()));
   const t0 = Date.now();
-  await page.goto(base, { waitUntil: 'load' });
+  await page.goto(base, { waitUntil: 'domcontentloaded', timeout: 60000 });
 
   // 1. live state updates
   if (await waitFor(page, () => window.deckhandStation.drawnFrames > 5 && window.deckhandStation.state.frame.vs, null, 30000, 'state frames arrive')) {
@@ -142,7 +142,7 @@ try {
   // 7. a station that requires its token: watching works, commands without it are refused
   const p2 = await browser.newPage();
   p2.on('pageerror', (e) => consoleErrors.push('page error (token page): ' + e.message));
-  await p2.goto(`http://127.0.0.1:${args['token-port']}/`, { waitUntil: 'load' });
+  await p2.goto(`http://127.0.0.1:${args['token-port']}/`, { waitUntil: 'domcontentloaded', timeout: 60000 });
   await waitFor(p2, () => window.deckhandStation.state.hello && window.deckhandStation.drawnFrames > 2, null, 20000, 'token station shows the state');
   await click(p2, '#start');
   await sleep(500);
