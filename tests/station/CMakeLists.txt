@@ -5,4 +5,9 @@ deckhand_add_test(station_bridge_test
   DEPS deckhand::station_bridge
   LABELS station
 )
+deckhand_add_test(station_web_server_test
+  SOURCES web_server_test.cpp
+  DEPS deckhand::station_server
+  LABELS station
+)
 add_subdirectory(browser)
