@@ -12,6 +12,7 @@ void add_launch_command(CLI::App& app);      // launch_command.cpp: the distribu
 void add_mcap_commands(CLI::App& app);       // mcap_commands.cpp: mcap info, recover, export
 void add_record_command(CLI::App& app);      // record_command.cpp: record DDS topics into MCAP
 void add_replay_command(CLI::App& app);      // replay_command.cpp: republish a recording
+void add_station_command(CLI::App& app);     // launch_command.cpp: the web station with the simulation
 void add_control_command(CLI::App& app);     // control_command.cpp: SimControl to a running sim_core
 
 }  // namespace deckhand::cli
