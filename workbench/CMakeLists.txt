@@ -7,6 +7,7 @@ deckhand_add_library(workbench
     src/measurement.cpp
     src/angles.cpp
     src/input_smoother.cpp
+    src/polyline.cpp
     src/resample.cpp
     src/metrics.cpp
     src/phases.cpp

@@ -131,10 +131,9 @@ std::vector<HiddenCase> cases() {
   {
     auto c = truth("case2_diagonal", 12.0, 110);
     c.truth_deck_mu = 0.35;  // wet painted deck; the sidecar says dry (0.9): the mains slide
-    // The 1.5-sigma bound is for the hidden effects; for the parameter only the
-    // >= 50 % cut is required: on a sliding deck the fit of mu stops ~1 % off (0.352 for
-    // 0.35), which leaves probe_fy at ~3 sigma. Known weakness of the forward-difference LM.
-    v.push_back({"wrong deck friction (wet deck, sidecar says dry)", c, {"parameter deck_mu"}, false});
+    // The residual has a kink at the true mu (where a wheel breaks away moves with mu): the
+    // add step's 1-D polish (add_opt.polish_1d) reaches it where LM alone stopped at 0.352.
+    v.push_back({"wrong deck friction (wet deck, sidecar says dry)", c, {"parameter deck_mu"}});
   }
   {
     auto c = truth("case1_lateral", 8.0, 111);

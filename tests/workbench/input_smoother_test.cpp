@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "deckhand/workbench/input_smoother.hpp"
+#include "deckhand/workbench/polyline.hpp"
 
 namespace wb = deckhand::workbench;
 
@@ -78,4 +79,25 @@ TEST(InputSmoother, RejectsBadInput) {
   EXPECT_THROW(wb::smooth_input({0.0, 1.0, 1.0}, {0.0, 1.0, 2.0}, 1.0), std::invalid_argument);
   EXPECT_THROW(wb::smooth_input({0.0, 1.0, 2.0}, {0.0, NAN, 2.0}, 1.0), std::invalid_argument);
   EXPECT_THROW(wb::smooth_input({0.0, 1.0, 2.0}, {0.0, 1.0, 2.0}, 0.0), std::invalid_argument);
+}
+
+TEST(Polyline, StraightLegsCollapseAndEverySampleStaysWithinTheTolerance) {
+  std::vector<double> t, y;
+  for (int k = 0; k <= 1000; ++k) {
+    t.push_back(0.01 * k);
+    const double x = t.back();
+    y.push_back(x < 3.0 ? 0.1 * x : x < 4.0 ? 0.3 + 0.05 * (x - 3.0) * (x - 3.0) : 0.35 + 0.1 * (x - 4.0));
+  }
+  const double tol = 1e-5;
+  const wb::Polyline p = wb::simplify_polyline(t, y, tol);
+  EXPECT_LT(p.time_s.size(), 60u);  // two lines and a parabola: few knots
+  EXPECT_EQ(p.time_s.front(), t.front());
+  EXPECT_EQ(p.time_s.back(), t.back());
+  std::size_t j = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    while (j + 2 < p.time_s.size() && p.time_s[j + 1] < t[k]) ++j;
+    const double w = (t[k] - p.time_s[j]) / (p.time_s[j + 1] - p.time_s[j]);
+    EXPECT_LE(std::abs(p.values[j] + w * (p.values[j + 1] - p.values[j]) - y[k]), tol * (1 + 1e-9)) << t[k];
+  }
+  EXPECT_THROW(wb::simplify_polyline({0.0, 0.0}, {1.0, 2.0}, tol), std::invalid_argument);
 }

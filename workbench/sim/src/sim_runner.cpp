@@ -14,6 +14,7 @@
 #include "deckhand/tire_model/wheel_models.hpp"
 #include "deckhand/workbench/angles.hpp"
 #include "deckhand/workbench/input_smoother.hpp"
+#include "deckhand/workbench/polyline.hpp"
 
 namespace deckhand::workbench {
 
@@ -158,6 +159,11 @@ sim_core::TimeSeries SimRunner::input_series(const Measurement& m, const std::st
     } else {
       s->result = smooth_input(s->time_s, v, *sigma);
     }
+    // Knots of the smoothed path within a small fraction of the noise: straight legs
+    // collapse to their ends, so the integrator is not stopped at every logged sample.
+    const Polyline knots = simplify_polyline(s->time_s, s->result.values, options_.input_knot_tolerance * *sigma);
+    s->time_s = knots.time_s;
+    s->result.values = knots.values;
     s->info = {column, *sigma, s->result.jerk_psd, s->result.residual_rms};
     std::lock_guard<std::mutex> lock(mutex_);
     sm = smoothed_.emplace(key, std::move(s)).first->second;

@@ -46,6 +46,10 @@ struct SimRunnerOptions {
   double output_rate_hz = 200.0;
   std::size_t cache_entries = 64;             // physical runs kept for the measurement effects
   bool smooth_noisy_inputs = true;            // false: drive the model with the raw samples
+  // The smoothed input is reduced to the knots (polyline.hpp) whose linear interpolation is
+  // within this fraction of its noise sigma of the smoothed samples (0.01 of 0.2 mm is 2 um,
+  // 4 N through the claw spring).
+  double input_knot_tolerance = 0.01;
 };
 
 // How one input column was smoothed (for progress lines and reports).
