@@ -9,7 +9,7 @@ here="$(cd "$(dirname "$0")" && pwd)"
 root="$here/../.."
 build="${1:-$root/build}"
 log="$(mktemp -d)/station_bench.log"
-"$build/bin/deckhand" station "$root/data/scenarios/case3_straighten.yaml" --port 0 --domain 99 \
+"$build/cli/deckhand" station "$root/data/scenarios/case3_straighten.yaml" --port 0 --domain 99 \
   --log-dir "$(dirname "$log")" > "$log" 2>&1 &
 dpid=$!
 trap 'kill -TERM $dpid 2>/dev/null; wait $dpid 2>/dev/null || true' EXIT

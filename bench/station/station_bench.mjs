@@ -26,31 +26,17 @@ const q = (xs, p) => { const s = [...xs].sort((a, b) => a - b); return s[Math.mi
 const browser = await puppeteer.launch({ executablePath: args.chromium, headless: true,
   args: ['--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage', '--disable-background-timer-throttling', '--disable-renderer-backgrounding'] });
 const open = async () => { const p = await browser.newPage(); await p.goto(base, { waitUntil: 'domcontentloaded', timeout: 60000 });
-  await p.waitForFunction(() => window.deckhandStation.drawnFrames > 5, { timeout: 60000 }); return p; };
+  await p.waitForFunction(() => window.deckhandStation.drawnFrames > 5, { timeout: 60000, polling: 100 }); return p; };
 
-// --- cost per browser
-const measure = async (pages, label) => {
-  const b0 = await Promise.all(pages.map((p) => p.evaluate(() => window.deckhandStation.bytesReceived)));
-  const c0 = cpu(); const t0 = Date.now();
-  await sleep(10000);
-  const c1 = cpu(); const dt = (Date.now() - t0) / 1000;
-  const b1 = await Promise.all(pages.map((p) => p.evaluate(() => window.deckhandStation.bytesReceived)));
-  const kbps = pages.length ? (b1.reduce((a, v, i) => a + v - b0[i], 0) / pages.length / dt / 1024) : 0;
-  console.log(`${label}: station CPU ${(100 * (c1 - c0) / dt).toFixed(1)} % of one core, ${kbps.toFixed(1)} KiB/s per browser`);
-  return (c1 - c0) / dt;
-};
-const c0 = await measure([], '0 browsers');
-const pages = [await open()];
-const c1 = await measure(pages, '1 browser ');
-for (let i = 0; i < 3; i++) pages.push(await open());
-const c4 = await measure(pages, '4 browsers');
-console.log(`cost per browser: ${(100 * (c4 - c0) / 4).toFixed(2)} % of one core (1 browser: ${(100 * (c1 - c0)).toFixed(2)} %)`);
-for (const p of pages.slice(1)) await p.close();
-
+const measure0 = async () => { const c0 = cpu(); const t0 = Date.now(); await sleep(10000); const c = (cpu() - c0) / ((Date.now() - t0) / 1000);
+  console.log(`0 browsers: station CPU ${(100 * c).toFixed(1)} % of one core`); return c; };
+const base0 = await measure0();
 // --- latency
-const page = pages[0];
+const page = await open();
+await page.bringToFront();  // a background tab gets no animation frames
 await page.$eval('#take', (b) => b.click());
-await page.waitForFunction(() => window.deckhandStation.state.frame.control.holder_session === window.deckhandStation.state.session, { timeout: 10000 });
+await page.waitForFunction(() => window.deckhandStation.state.frame.control.holder_session === window.deckhandStation.state.session, { timeout: 10000, polling: 50 })
+  .catch(async (e) => { console.log('take control failed; page: ' + JSON.stringify(await page.evaluate(() => { const d = window.deckhandStation; return { frames: d.drawnFrames, ws: d.state.ws.readyState, session: d.state.session, control: d.state.frame.control, log: [...document.querySelectorAll('#log li')].map((li) => li.textContent) }; }))); throw e; });
 const echo = [], moved = [];
 for (let i = 0; i < trials; i++) {
   const key = i % 2 ? 'ArrowDown' : 'ArrowUp';
@@ -63,14 +49,32 @@ for (let i = 0; i < trials; i++) {
       const out = [d.echoAt - d.keyDownAt, d.lastDrawn.at_ms - d.keyDownAt]; d.echoAt = undefined; return out;
     }
     return false;
-  }, { timeout: 10000, polling: 'raf' }).then((h) => h.jsonValue(), () => null);
+  }, { timeout: 10000, polling: 10 }).then((h) => h.jsonValue(), () => null);
   await page.keyboard.up(key);
   if (r) { echo.push(r[0]); moved.push(r[1]); }
-  await page.waitForFunction(() => window.deckhandStation.state.frame.control.cmd.hold, { timeout: 10000 });
+  await page.waitForFunction(() => window.deckhandStation.state.frame.control.cmd.hold, { timeout: 10000, polling: 50 });
   await sleep(700);
 }
 const fmt = (xs) => `median ${q(xs, 0.5).toFixed(0)} ms, p90 ${q(xs, 0.9).toFixed(0)} ms, max ${Math.max(...xs).toFixed(0)} ms (${xs.length} trials)`;
 if (echo.length) console.log('key press -> new command drawn: ' + fmt(echo));
 if (moved.length) console.log('key press -> claw moved 2 mm drawn: ' + fmt(moved));
 await page.$eval('#release', (b) => b.click());
+// --- cost per browser
+const measure = async (pages, label) => {
+  const b0 = await Promise.all(pages.map((p) => p.evaluate(() => window.deckhandStation.bytesReceived)));
+  const c0 = cpu(); const t0 = Date.now();
+  await sleep(10000);
+  const c1 = cpu(); const dt = (Date.now() - t0) / 1000;
+  const b1 = await Promise.all(pages.map((p) => p.evaluate(() => window.deckhandStation.bytesReceived)));
+  const kbps = pages.length ? (b1.reduce((a, v, i) => a + v - b0[i], 0) / pages.length / dt / 1024) : 0;
+  console.log(`${label}: station CPU ${(100 * (c1 - c0) / dt).toFixed(1)} % of one core, ${kbps.toFixed(1)} KiB/s per browser`);
+  return (c1 - c0) / dt;
+};
+const c0 = base0;
+const pages = [page];
+const c1 = await measure(pages, '1 browser ');
+for (let i = 0; i < 3; i++) pages.push(await open());
+const c4 = await measure(pages, '4 browsers');
+console.log(`cost per browser: ${(100 * (c4 - c0) / 4).toFixed(2)} % of one core (1 browser: ${(100 * (c1 - c0)).toFixed(2)} %)`);
+
 await browser.close();

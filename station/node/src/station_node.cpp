@@ -535,7 +535,7 @@ int run_station(const StationOptions& o_in, const std::atomic<bool>& stop) {
       frame["probe_peak_N"] = peak;
       frame["control"] = control;
       frame["run"] = run_active ? live : json();
-      server->broadcast(frame.dump());
+      server->broadcast(frame.dump(), /*droppable=*/true);
       for (json& f : finished) {
         std::string file;
         try {

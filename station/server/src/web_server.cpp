@@ -81,14 +81,29 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   }
 
   // I/O thread.
-  void queue(std::shared_ptr<const std::string> text) {
+  // Droppable frames (state) make way for newer ones when the browser falls behind; the
+  // others (replies, scores) are always delivered, up to kMaxQueued (then the session closes).
+  void queue(std::shared_ptr<const std::string> text, bool droppable) {
     if (!open_) return;
-    if (queue_.size() >= server_->o.max_queue) {
-      // Drop the oldest not yet being written (index 0 is in flight while writing_).
-      queue_.erase(queue_.begin() + (writing_ ? 1 : 0));
-      server_->add_stat(&WebServerStats::frames_dropped);
+    if (droppable) {
+      std::size_t n = 0;
+      for (const auto& q : queue_) n += q.droppable ? 1 : 0;
+      if (n >= server_->o.max_queue) {
+        // The oldest droppable frame not being written (index 0 is in flight while writing_).
+        for (auto it = queue_.begin() + (writing_ ? 1 : 0); it != queue_.end(); ++it) {
+          if (it->droppable) {
+            queue_.erase(it);
+            server_->add_stat(&WebServerStats::frames_dropped);
+            break;
+          }
+        }
+      }
     }
-    queue_.push_back(std::move(text));
+    if (queue_.size() >= kMaxQueued) {
+      shutdown();
+      return;
+    }
+    queue_.push_back({std::move(text), droppable});
     if (!writing_) write_next();
   }
 
@@ -131,7 +146,7 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
     }
     writing_ = true;
     ws_.text(true);
-    ws_.async_write(asio::buffer(*queue_.front()), [self = shared_from_this()](beast::error_code ec, std::size_t n) {
+    ws_.async_write(asio::buffer(*queue_.front().text), [self = shared_from_this()](beast::error_code ec, std::size_t n) {
       if (ec) {
         self->writing_ = false;
         self->close();
@@ -151,7 +166,12 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   bool open_ = false;
   bool writing_ = false;
   beast::flat_buffer buffer_;
-  std::deque<std::shared_ptr<const std::string>> queue_;
+  struct Queued {
+    std::shared_ptr<const std::string> text;
+    bool droppable;
+  };
+  static constexpr std::size_t kMaxQueued = 256;
+  std::deque<Queued> queue_;
 };
 
 // One HTTP connection (keep-alive) until it upgrades to a WebSocket or ends.
@@ -270,11 +290,11 @@ WebServer::~WebServer() {
 
 std::uint16_t WebServer::port() const { return impl_->acceptor.local_endpoint().port(); }
 
-void WebServer::broadcast(std::string text) {
+void WebServer::broadcast(std::string text, bool droppable) {
   auto shared = std::make_shared<const std::string>(std::move(text));
-  asio::post(impl_->ioc, [impl = impl_, shared] {
+  asio::post(impl_->ioc, [impl = impl_, shared, droppable] {
     auto sessions = impl->sessions;  // a queue() may close and erase
-    for (auto& [id, s] : sessions) s->queue(shared);
+    for (auto& [id, s] : sessions) s->queue(shared, droppable);
   });
 }
 
@@ -282,7 +302,7 @@ void WebServer::send(std::uint64_t session, std::string text) {
   auto shared = std::make_shared<const std::string>(std::move(text));
   asio::post(impl_->ioc, [impl = impl_, session, shared] {
     const auto it = impl->sessions.find(session);
-    if (it != impl->sessions.end()) it->second->queue(shared);
+    if (it != impl->sessions.end()) it->second->queue(shared, false);
   });
 }
 

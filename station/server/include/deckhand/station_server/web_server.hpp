@@ -6,9 +6,10 @@
 //   GET /ws[?token=T]              WebSocket upgrade: one session per browser
 // Sessions get an id (1, 2, ...). Text frames from a browser go to Handlers::on_message on the
 // I/O thread (which must not block: no DDS write there). broadcast() and send() may be called
-// from any thread; each session has a bounded outgoing queue: when a browser falls behind,
-// the oldest queued state frame is dropped (counted), so a slow browser never stalls the
-// station or the other browsers. A session is "authorized" when no token is required or it
+// from any thread; each session has an outgoing queue: when a browser falls behind, the
+// oldest queued droppable frame (state at the display rate) is dropped (counted), so a slow
+// browser never stalls the station or the other browsers; replies and scores are never
+// dropped (a browser 256 messages behind is disconnected). A session is "authorized" when no token is required or it
 // presented the token in its /ws URL.
 #pragma once
 
@@ -25,7 +26,7 @@ struct WebServerOptions {
   std::uint16_t port = 8080;          // 0: any free port (see port())
   std::string web_root;               // folder with index.html
   std::string token;                  // empty: every session is authorized
-  std::size_t max_queue = 8;          // outgoing frames per session before dropping the oldest
+  std::size_t max_queue = 8;          // droppable frames queued per session before dropping the oldest
 };
 
 struct WebServerHandlers {
@@ -54,7 +55,7 @@ class WebServer {
 
   std::uint16_t port() const;
   // To every open session / to one (no-op when it is gone). Thread-safe.
-  void broadcast(std::string text);
+  void broadcast(std::string text, bool droppable = false);
   void send(std::uint64_t session, std::string text);
   WebServerStats stats() const;
 
