@@ -35,6 +35,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// After the extra readers (a recorder) matched on the core's side: time for their side of the
+// match (one discovery round trip on this host is a few ms; generous for loaded machines).
+constexpr auto kExtraReaderSettle = std::chrono::milliseconds(300);
+
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // What the status thread and Health read of the frame thread's progress (relaxed atomics).
@@ -237,6 +241,9 @@ CoreRunSummary CoreNode::run(const std::atomic<bool>& stop) {
       const bool rs = im.rs_writer->wait_for_readers((external ? 1 : 0) + extra, timeout);
       const bool h = im.health_writer->wait_for_readers(extra, timeout);
       if (!rs || !h) spdlog::warn("sim_core: not every expected reader (--extra-readers {}) found; starting anyway", extra);
+      // Matching is seen by the writer first: a reader that has not yet processed this writer's
+      // discovery drops its first samples. A recorder must get step 0, so give it that time.
+      std::this_thread::sleep_for(kExtraReaderSettle);
     }
     if (external) {
       const auto until = Clock::now() + timeout;
