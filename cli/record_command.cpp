@@ -15,6 +15,7 @@
 #include "cli/option_checks.hpp"
 #include "deckhand/mcap/compression.hpp"
 #include "deckhand/record/recorder.hpp"
+#include "deckhand/record/start_gate.hpp"
 
 namespace deckhand::cli {
 namespace {
@@ -48,6 +49,7 @@ struct RecordArgs {
   bool paused = false;
   bool quiet = false;
   std::string scenario;
+  std::string ready_file;
 };
 
 int run_record(const RecordArgs& a) {
@@ -95,10 +97,22 @@ int run_record(const RecordArgs& a) {
       }
     });
   }
+  // --ready-file: sim_core --start-gate waits for it (record/start_gate.hpp); polled until stopped.
+  std::atomic<bool> recording_done{false};
+  std::thread gate;
+  if (!a.ready_file.empty()) {
+    gate = std::thread([&] {
+      while (!g_stop.load() && !recording_done.load()) {
+        if (record::open_start_gate_when_matched(rec, a.ready_file, 0.1)) return;
+      }
+    });
+  }
   const record::RecorderReport rep = rec.run(g_stop);
   g_recorder.store(nullptr);
+  recording_done.store(true);
   status_stop.store(true);
   if (status.joinable()) status.join();
+  if (gate.joinable()) gate.join();
   std::cout << rep.describe();
   return 0;
 }
@@ -129,6 +143,9 @@ void add_record_command(CLI::App& app) {
       ->check(plausible_positive(config::Quantity::kDuration_s));
   cmd->add_flag("--paused", a->paused, "Start paused (SIGUSR2 resumes)");
   cmd->add_option("--scenario", a->scenario, "Scenario file of the run (kept in the channel metadata, used by mcap export)");
+  cmd->add_option("--ready-file", a->ready_file,
+                  "Create this file once the recorder has matched sim_core's writers (sim_core --start-gate waits for "
+                  "it, so the recording starts at step 0)");
   cmd->add_flag("--quiet", a->quiet, "No status line per second");
   cmd->callback([a] {
     const int rc = run_record(*a);

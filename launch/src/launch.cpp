@@ -17,6 +17,7 @@
 #include "deckhand/dds/shm_files.hpp"
 #include "deckhand/launch/process_set.hpp"
 #include "deckhand/record/recorder.hpp"
+#include "deckhand/record/start_gate.hpp"
 
 namespace deckhand::launch {
 namespace {
@@ -87,6 +88,7 @@ int run_launch(const LaunchOptions& o, const std::atomic<bool>& stop) {
 
   // Recorder (its own participant in this process), before the core so that it sees step 0.
   std::unique_ptr<record::Recorder> recorder;
+  std::string start_gate;  // record/start_gate.hpp
   if (!o.record_path.empty()) {
     record::RecorderOptions ro;
     ro.out_path = o.record_path;
@@ -97,19 +99,23 @@ int run_launch(const LaunchOptions& o, const std::atomic<bool>& stop) {
     recorder = std::make_unique<record::Recorder>(ro);
     recorder->start();
     std::vector<std::string> need;
-    int core_topics = 0;  // of the three the core writes
     for (const auto* t : recorder->topics()) {
       if (t->topic == "deckhand/TireForces") need.push_back(t->topic);
       if (t->topic == "deckhand/RsdCommand" && ctl_pid >= 0) need.push_back(t->topic);
-      if (t->topic == "deckhand/VehicleState" || t->topic == "deckhand/RsdState" || t->topic == "deckhand/Health") {
-        ++core_topics;
-      }
     }
     if (!recorder->wait_for_writers(need, 10.0)) {
       std::cout << "launch: warning: the recorder has not found every helper's writer within 10 s\n";
     }
-    // The core waits for the recorder's readers of its topics (all three, or it would wait in vain).
-    if (core_topics == 3) core.args.insert(core.args.end(), {"--extra-readers", "1"});
+    // The core's side of the match (it waits for one more reader of all three topics it
+    // writes, or it would wait in vain), then the recorder's side: the start gate.
+    const auto core_topics = record::recorded_core_topics(*recorder);
+    if (core_topics.size() == 3) core.args.insert(core.args.end(), {"--extra-readers", "1"});
+    if (!core_topics.empty()) {
+      start_gate = (std::filesystem::temp_directory_path() /
+                    fmt::format("deckhand-start-gate-{}-{}", getpid(), domain)).string();
+      std::filesystem::remove(start_gate);
+      core.args.insert(core.args.end(), {"--start-gate", start_gate});
+    }
     std::cout << "launch: recording " << recorder->topics().size() << " topics to " << o.record_path << "\n";
   }
 
@@ -133,6 +139,12 @@ int run_launch(const LaunchOptions& o, const std::atomic<bool>& stop) {
         });
   }
   const pid_t core_pid = set.start(core);
+  if (!start_gate.empty()) {
+    if (!record::open_start_gate_when_matched(*recorder, start_gate, 10.0)) {
+      std::cout << "launch: warning: the recorder has not matched sim_core's writers within 10 s; starting anyway\n";
+      record::open_start_gate(start_gate);
+    }
+  }
 
   int rc = 0;
   auto next = std::chrono::steady_clock::now() + std::chrono::seconds(1);
@@ -184,6 +196,7 @@ int run_launch(const LaunchOptions& o, const std::atomic<bool>& stop) {
   reader.reset();
   participant.reset();
   set.stop_all();
+  if (!start_gate.empty()) std::filesystem::remove(start_gate);
   const auto left = dds::list_shm_files();
   std::cout << "launch: all processes stopped; " << left.size() << " Fast DDS shared-memory files left in /dev/shm\n";
   return rc;

@@ -42,6 +42,7 @@ pid_t ProcessSet::start(const ProcessSpec& spec) {
     const auto eq = kv.find('=');
     if (eq != std::string::npos) env[kv.substr(0, eq)] = kv.substr(eq + 1);
   }
+  for (const auto& k : spec.unset_env) env.erase(k);
   for (const auto& [k, v] : spec.env) env[k] = v;
   if (auto d = env.find("DECKHAND_DOMAIN_ID"); d != env.end()) {
     char* end = nullptr;

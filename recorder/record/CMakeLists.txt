@@ -14,5 +14,6 @@ deckhand_add_library(record
     src/event_window.cpp
     src/dds_capture.cpp
     src/recorder.cpp
+    src/start_gate.cpp
   PUBLIC_DEPS deckhand::mcap deckhand::dds deckhand::idl
 )

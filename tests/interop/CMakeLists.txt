@@ -7,8 +7,8 @@ else()
   set(listener "")
 endif()
 deckhand_add_test(cyclone_interop_test
-  SOURCES cyclone_listener_test.cpp child_process.cpp
-  DEPS deckhand::dds deckhand::sim_io
+  SOURCES cyclone_listener_test.cpp
+  DEPS deckhand::child_process deckhand::dds deckhand::sim_io
   LABELS dds
   TIMEOUT 180
 )

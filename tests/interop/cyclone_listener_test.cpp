@@ -24,8 +24,8 @@
 #include <string>
 #include <vector>
 
-#include "child_process.hpp"
-#include "deckhand/dds/shm_files.hpp"
+#include "deckhand/launch/process_set.hpp"
+#include "deckhand/test_support/child_process.hpp"
 #include "deckhand/sim_core/io/csv_table.hpp"
 
 namespace {
@@ -58,12 +58,11 @@ class CycloneInterop : public ::testing::Test {
   }
 
   void TearDown() override {
-    // Stop in reverse order of start; then remove what a killed process left in /dev/shm
-    // (only files no live process holds: other DDS tests may be running).
+    // Stop in reverse order of start; then the set removes what a killed process left in
+    // /dev/shm of this test's domain (only files no live process holds).
     for (auto it = children_.rbegin(); it != children_.rend(); ++it) (*it)->stop();
     children_.clear();
-    // Every participant of this test's domain is gone: its orphan port files too.
-    deckhand::dds::remove_domain_shm_files(static_cast<std::uint32_t>(std::stoul(kDomainId)));
+    set_.stop_all();
   }
 
   ChildProcess& start(const std::string& log_name, std::vector<std::string> argv) {
@@ -74,7 +73,7 @@ class CycloneInterop : public ::testing::Test {
     o.env["CYCLONEDDS_URI"] = std::nullopt;        // the listener's built-in loopback config
     o.stdout_path = (dir_ / (log_name + ".out")).string();
     o.stderr_path = (dir_ / (log_name + ".err")).string();
-    children_.push_back(std::make_unique<ChildProcess>(o));
+    children_.push_back(std::make_unique<ChildProcess>(set_, o));
     return *children_.back();
   }
 
@@ -84,6 +83,7 @@ class CycloneInterop : public ::testing::Test {
   }
 
   fs::path dir_;
+  deckhand::launch::ProcessSet set_;
   std::vector<std::unique_ptr<ChildProcess>> children_;
 };
 

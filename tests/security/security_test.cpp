@@ -24,23 +24,23 @@
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <set>
 #include <memory>
 #include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "child_process.hpp"
 #include "deckhand/dds/dds_error.hpp"
 #include "deckhand/dds/participant.hpp"
-#include "deckhand/dds/shm_files.hpp"
 #include "deckhand/dds/writer.hpp"
+#include "deckhand/launch/process_set.hpp"
+#include "deckhand/test_support/child_process.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-using deckhand::testing::ChildProcess;
+using deckhand::test_support::ChildOptions;
+using deckhand::test_support::ChildProcess;
 using namespace std::chrono_literals;
 
 const std::string kScenario = std::string(DECKHAND_SOURCE_DIR) + "/data/scenarios/case3_straighten.yaml";
@@ -200,8 +200,7 @@ class DdsSecurity : public ::testing::Test {
 
   void TearDown() override {
     children_.clear();  // SIGTERM, then SIGKILL, and reap
-    deckhand::dds::remove_stale_shm_files();
-    for (std::uint32_t d : domains_) deckhand::dds::remove_domain_shm_files(d);
+    set_.stop_all();    // and the shared-memory files of their domains
   }
 
   // Environment of a child on `domain`: secure with `identity` from `dir`, or plain.
@@ -220,10 +219,12 @@ class DdsSecurity : public ::testing::Test {
     static const std::vector<std::string> unset = {"DECKHAND_DDS_PROFILES", "DECKHAND_DDS_SECURITY_DIR",
                                                    "DECKHAND_DDS_IDENTITY", "DECKHAND_DDS_INTERFACES",
                                                    "DECKHAND_DISCOVERY_SERVER", "ROS_DISCOVERY_SERVER"};
-    const std::string log = (root() / (test_name() + "_" + name + ".log")).string();
-    if (auto d = e.find("DECKHAND_DOMAIN_ID"); d != e.end()) domains_.insert(static_cast<std::uint32_t>(std::stoul(d->second)));
-    children_.push_back(std::make_unique<ChildProcess>(argv, e, unset, log));
-    EXPECT_TRUE(children_.back()->started()) << "cannot start " << argv[0];
+    ChildOptions o;
+    o.argv = argv;
+    for (const auto& u : unset) o.env[u] = std::nullopt;
+    for (const auto& [k, v] : e) o.env[k] = v;
+    o.stdout_path = (root() / (test_name() + "_" + name + ".log")).string();
+    children_.push_back(std::make_unique<ChildProcess>(set_, o));
     return *children_.back();
   }
 
@@ -256,7 +257,7 @@ class DdsSecurity : public ::testing::Test {
 
   // Runs sim_core to its end; returns its output (the test fails when it does not finish).
   static std::string finish(ChildProcess& core, std::chrono::seconds timeout = 90s) {
-    const auto status = core.wait(timeout);
+    const auto status = core.wait_for(timeout);
     EXPECT_TRUE(status.has_value()) << "sim_core did not finish within " << timeout.count() << " s";
     EXPECT_EQ(status.value_or(-1), 0) << "sim_core failed:\n" << core.output();
     return core.output();
@@ -290,8 +291,8 @@ class DdsSecurity : public ::testing::Test {
   }
 
  private:
+  deckhand::launch::ProcessSet set_;
   std::vector<std::unique_ptr<ChildProcess>> children_;
-  std::set<std::uint32_t> domains_;  // of the children started (their orphan ports go in TearDown)
 };
 
 // --- the secured processes work normally with an authorised controller.

@@ -101,12 +101,8 @@ TEST(Integration, InactiveStatesAreInert) {
     // Rebuild the same model to evaluate derivatives directly.
     const PreparedRun p = prepare_run(sc, opt, v, tire_io::load_tire_data(v.main_tire_file),
                                       tire_io::load_tire_data(v.tail_tire_file));
-    const auto wheels = tire_model::make_wheel_models(p.config.main_tire, p.config.tail_tire, p.tire_main,
-                                                      p.tire_tail, true);
-    TireSet tires;
-    tires.steady = wheels.steady_models();
-    tires.transient = wheels.transient_models();
-    const HelicopterModel model(p.vehicle, p.config, tires, sc.inputs, sc.castor_locked, p.effects.get());
+    const TireModels tires = build_tire_models(p);  // as trace_run built them
+    const HelicopterModel model(p.vehicle, p.config, tires.set, sc.inputs, sc.castor_locked, p.effects.get());
     const auto active = model.active_states();
     std::vector<double> d0(kStateSize), d1(kStateSize);
     ASSERT_TRUE(model.derivatives(2.0, mid.data(), d0.data(), nullptr));

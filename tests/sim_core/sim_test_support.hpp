@@ -18,7 +18,6 @@
 #include "deckhand/sim_core/io/vehicle_file.hpp"
 #include "deckhand/tire_io/tire_loader.hpp"
 #include "deckhand/tire_model/model_registry.hpp"
-#include "deckhand/tire_model/wheel_models.hpp"
 #include "fake_tire.hpp"
 
 namespace deckhand::sim_core::testing {
@@ -115,12 +114,10 @@ inline IntegrationResult trace_run(const Scenario& sc, const RunOptions& opt, bo
                                    : prepare_run(sc, opt, v, fake_tire_data(fakes.main_p),
                                                  fake_tire_data(fakes.tail_p));
   TireSet tires;
-  tire_model::WheelModels wheels;
+  TireModels models;
   if (real_tires) {
-    wheels = tire_model::make_wheel_models(p.config.main_tire, p.config.tail_tire, p.tire_main, p.tire_tail,
-                                           p.config.transient);
-    tires.steady = wheels.steady_models();
-    tires.transient = wheels.transient_models();
+    models = build_tire_models(p);
+    tires = models.set;
   } else {
     tires.steady = {&fakes.main_steady, &fakes.main_steady, &fakes.tail_steady};
     if (p.config.transient) tires.transient = {&fakes.main_transient, &fakes.main_transient, &fakes.tail_transient};

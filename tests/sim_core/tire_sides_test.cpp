@@ -36,12 +36,8 @@ StraightPull straight_pull(double main_ply_steer_deg, double main_conicity_per_F
                               tire_io::load_tire_data(v.tail_tire_file));
   p.config.tail_tire.properties.effects.ply_steer_rad = 0.0;
   p.config.tail_tire.properties.effects.conicity_force_per_Fz = 0.0;
-  const auto wheels = tire_model::make_wheel_models(p.config.main_tire, p.config.tail_tire, p.tire_main,
-                                                    p.tire_tail, p.config.transient);
-  TireSet tires;
-  tires.steady = wheels.steady_models();
-  tires.transient = wheels.transient_models();
-  StraightPull s{run_with_tires(sc, p, tires, opt), 0.0};
+  const TireModels tires = build_tire_models(p);
+  StraightPull s{run_with_tires(sc, p, tires.set, opt), 0.0};
   s.fz_main_N = s.run.table.column("fz_left_N").back();
   return s;
 }

@@ -11,3 +11,9 @@ deckhand_add_test(allocation_counter_test
   DEPS deckhand::allocation_counter Threads::Threads
   LABELS realtime
 )
+
+# deckhand::child_process: test support, a program started by a test into its ProcessSet.
+deckhand_add_library(child_process
+  SOURCES src/child_process.cpp
+  PUBLIC_DEPS deckhand::launch
+)

@@ -35,9 +35,16 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// After the extra readers (a recorder) matched on the core's side: time for their side of the
-// match (one discovery round trip on this host is a few ms; generous for loaded machines).
-constexpr auto kExtraReaderSettle = std::chrono::milliseconds(300);
+// Waits (polling every 10 ms, before the first frame) until `path` exists.
+bool wait_for_file(const std::string& path, std::chrono::milliseconds timeout) {
+  const auto until = Clock::now() + timeout;
+  std::error_code ec;
+  while (!std::filesystem::exists(path, ec)) {
+    if (Clock::now() >= until) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -241,9 +248,17 @@ CoreRunSummary CoreNode::run(const std::atomic<bool>& stop) {
       const bool rs = im.rs_writer->wait_for_readers((external ? 1 : 0) + extra, timeout);
       const bool h = im.health_writer->wait_for_readers(extra, timeout);
       if (!rs || !h) spdlog::warn("sim_core: not every expected reader (--extra-readers {}) found; starting anyway", extra);
-      // Matching is seen by the writer first: a reader that has not yet processed this writer's
-      // discovery drops its first samples. A recorder must get step 0, so give it that time.
-      std::this_thread::sleep_for(kExtraReaderSettle);
+    }
+    // The writer sees a match before the reader has taken this writer in; until it has, the
+    // reader drops what arrives. Only the reader's side can say when it is ready: the gate file.
+    if (!o.start_gate.empty() && !wait_for_file(o.start_gate, timeout)) {
+      if (lockstep) {
+        sum.ok = false;
+        sum.diagnostic = "--start-gate " + o.start_gate + " did not appear within " +
+                         std::to_string(o.discovery_timeout_s) + " s";
+        return sum;
+      }
+      spdlog::warn("sim_core: --start-gate {} did not appear; starting anyway", o.start_gate);
     }
     if (external) {
       const auto until = Clock::now() + timeout;

@@ -42,6 +42,8 @@ int main(int argc, char** argv) {
   app.add_option("--extra-readers", o.extra_readers,
                  "At start, wait for this many more readers of every topic the core writes (1: a recorder)")
       ->check(CLI::Range(0, 32));
+  app.add_option("--start-gate", o.start_gate,
+                 "Before step 0 wait until this file exists (written by `deckhand record --ready-file`)");
   app.add_flag("--hold-on-miss", hold_fallback, "On a late tire answer hold the last one (default: in-process model)");
   app.add_flag("--no-realtime-priority", no_rt, "Do not try SCHED_FIFO / mlockall");
   app.add_flag("--paused", o.start_paused, "Wait for a SimControl START");

@@ -30,9 +30,11 @@ TEST_F(RecorderSystemTest, KilledRecorderLeavesAFileRecoverableUpToOneFlushPerio
   constexpr double kFlushPeriod_s = 0.25;
   const std::string sc = scenario("case3_straighten");
   start("tire_service", {"--scenario", sc, "--quiet"});
-  const pid_t rec = start_cli("record", {"record", "--out", path("rec.mcap"), "--flush-period", "0.25", "--quiet"});
+  const pid_t rec = start_cli("record", {"record", "--out", path("rec.mcap"), "--flush-period", "0.25", "--quiet",
+                                         "--ready-file", path("gate")});
   ASSERT_TRUE(wait_for_file(path("rec.mcap.part"), std::chrono::seconds(20))) << read_file(path("record.log"));
-  const pid_t core = start("sim_core", {sc, "--mode", "realtime", "--duration", "4", "--quiet", "--extra-readers", "1"});
+  const pid_t core = start("sim_core", {sc, "--mode", "realtime", "--duration", "4", "--quiet", "--extra-readers", "1",
+                                        "--start-gate", path("gate")});
   // Kill once the run is well under way (the core needs up to ~1 s for discovery).
   std::this_thread::sleep_for(std::chrono::milliseconds(2500));
   const std::uint64_t killed_ns = wall_ns();

@@ -26,6 +26,7 @@ struct ProcessSpec {
   std::map<std::string, std::string> env;    // added to (or replacing in) the parent's environment
   std::string stdout_file;                   // empty: inherit the parent's stdout
   std::string stderr_file;                   // empty: inherit; "stdout": same as stdout
+  std::vector<std::string> unset_env{};      // removed from the parent's environment (before `env`)
 };
 
 struct ProcessExit {
@@ -33,6 +34,7 @@ struct ProcessExit {
   int exit_code = -1;        // when it exited normally
   int signal = 0;            // the signal that ended it, if one did
   bool ok() const { return exited && signal == 0 && exit_code == 0; }
+  int status() const { return signal ? 128 + signal : exit_code; }  // as a shell reports it
 };
 
 class ProcessSet {

@@ -47,6 +47,8 @@ struct CoreNodeOptions {
   double discovery_timeout_s = 10.0;     // wait this long for the tire_service (and controller) at start
   int extra_readers = 0;                 // readers beyond tire side / controller to wait for on every topic the
                                          // core writes (1: a recorder started before the core sees step 0)
+  std::string start_gate;                // not empty: before step 0 wait until this file exists (a recorder's
+                                         // "my readers have matched your writers"; `deckhand record --ready-file`)
   double controller_timeout_s = 0.25;    // realtime: no RsdCommand for this long -> safe stop
   bool fallback_model = true;            // realtime miss: in-process tire model (false: hold the last answer)
   double health_period_s = 0.25;
