@@ -171,42 +171,51 @@ class MagicFormulaModel final : public SteadyStateModel {
   ForceMoment evaluate(const SlipInputs& in, const SteadyStateOptions& opt) const override {
     const double fz = in.fz_N;
     if (!(fz > 0.0)) return {};
+    // Rolling backward: the tire turned round (see magic_formula.hpp), evaluated rolling forward.
+    const bool backward = in.vcx_mps < 0.0;
+    SlipInputs s = in;
+    if (backward) {
+      s.kappa = -in.kappa;
+      s.vcx_mps = -in.vcx_mps;
+    }
     ForceMoment r;
     if (opt.load_sensitivity) {
-      r = evaluate_iso(in, fz, opt.turn_slip);
+      r = evaluate_iso(s, fz, opt.turn_slip);
     } else {
-      r = evaluate_iso(in, fz0_, opt.turn_slip);
+      r = evaluate_iso(s, fz0_, opt.turn_slip);
       const double k = fz / fz0_;
       r.fx_N *= k;
       r.fy_N *= k;
       r.mz_Nm *= k;
     }
-    // ISO-W -> wheel frame W (y right, z down).
+    // ISO-W -> wheel frame W (y right, z down); backward: Fx and Mz of the turned tire change sign.
     r.fy_N = -r.fy_N;
-    r.mz_Nm = -r.mz_Nm;
+    r.mz_Nm = backward ? r.mz_Nm : -r.mz_Nm;
+    if (backward) r.fx_N = -r.fx_N;
     return r;
   }
 
   // Pure-slip curves: at kappa = 0 (alpha = 0) the combined-slip weights are exactly 1 and
   // SVyk = 0, and with gamma = phi = 0 the lateral curve is lateral_curve_gamma0: one curve value.
-  double pure_lateral_force_at_tangent_N(double tan_alpha, double fz_N, double mu, double vcx_mps,
+  // Rolling backward (the turned tire): Fy(alpha) as forward, Fx(kappa) = -Fx_forward(-kappa).
+  double pure_lateral_force_at_tangent_N(double tan_alpha, double fz_N, double mu, double /*vcx_mps*/,
                                          const SteadyStateOptions& opt) const override {
     if (!(fz_N > 0.0)) return 0.0;
     const double fz = opt.load_sensitivity ? fz_N : fz0_;
     const double scale = opt.load_sensitivity ? 1.0 : fz_N / fz0_;
-    const double sgnv = sgn_pos(vcx_mps);
     const double dfz = (fz - fz0_) / fz0_;
     const Curve cy = lateral_curve_gamma0(fz, dfz, std::max(mu, 0.0) * inv_ref_mu_, kya_gamma0(fz));
-    const double alpha_s = (tangent_ ? tan_alpha : std::atan(tan_alpha)) * sgnv;   // 4.E3
-    return -cy.value(alpha_s) * sgnv * scale;   // our Fy = -Fy_MF
+    const double alpha_s = tangent_ ? tan_alpha : std::atan(tan_alpha);   // 4.E3, Vcx > 0
+    return -cy.value(alpha_s) * scale;   // our Fy = -Fy_MF
   }
-  double pure_longitudinal_force_N(double kappa, double fz_N, double mu, double /*vcx_mps*/,
+  double pure_longitudinal_force_N(double kappa, double fz_N, double mu, double vcx_mps,
                                    const SteadyStateOptions& opt) const override {
     if (!(fz_N > 0.0)) return 0.0;
     const double fz = opt.load_sensitivity ? fz_N : fz0_;
     const double scale = opt.load_sensitivity ? 1.0 : fz_N / fz0_;
     const double dfz = (fz - fz0_) / fz0_;
-    return longitudinal_curve(fz, dfz, std::max(mu, 0.0) * inv_ref_mu_, 0.0, 1.0).value(kappa) * scale;
+    const double d = vcx_mps < 0.0 ? -1.0 : 1.0;
+    return d * longitudinal_curve(fz, dfz, std::max(mu, 0.0) * inv_ref_mu_, 0.0, 1.0).value(d * kappa) * scale;
   }
 
   SlipCharacteristics characteristics(double fz_N, double mu, const SteadyStateOptions& opt) const override {
@@ -312,9 +321,9 @@ class MagicFormulaModel final : public SteadyStateModel {
     return c;
   }
 
-  // Full MF 6.1 at load fz, result in the ISO-W frame.
+  // Full MF 6.1 at load fz rolling forward (in.vcx_mps >= 0; evaluate() turns a backward-rolling tire
+  // round), result in the ISO-W frame. The book's sgn(Vcx) factors are therefore all +1.
   ForceMoment evaluate_iso(const SlipInputs& in, double fz, bool turn_slip) const {
-    const double sgnv = sgn_pos(in.vcx_mps);
     const double lmu = std::max(in.mu, 0.0) * inv_ref_mu_;
     const double lmuy = p_.LMUY * lmu;   // lambda*_muy = lambda'_muy (Amu = 1)
     const double dfz = (fz - fz0_) / fz0_;
@@ -325,11 +334,11 @@ class MagicFormulaModel final : public SteadyStateModel {
     double alpha_s, cos_alpha, gamma_s;
     if (tangent_) {
       const double tan_alpha = std::tan(alpha);
-      alpha_s = tan_alpha * sgnv;                    // 4.E3
+      alpha_s = tan_alpha;                           // 4.E3
       cos_alpha = cos_atan(tan_alpha);               // cos(alpha) >= 0 for |alpha| <= pi/2
       gamma_s = std::sin(gamma);                     // 4.E4
     } else {                                         // MfSlipArguments::angle
-      alpha_s = alpha * sgnv;
+      alpha_s = alpha;
       cos_alpha = std::cos(alpha);
       gamma_s = gamma;
     }
@@ -341,7 +350,7 @@ class MagicFormulaModel final : public SteadyStateModel {
     double zeta0 = 1.0, zeta1 = 1.0, zeta2 = 1.0, zeta3 = 1.0, zeta5 = 1.0, zeta6 = 1.0;
     if (turn_slip) {
       eps_g = p_.PECP1 * (1.0 + p_.PECP2 * dfz);                                     // 4.90
-      const double omega_over_v = gamma_s != 0.0 ? (1.0 + kappa * sgnv) / effective_rolling_radius_m(fz) : 0.0;
+      const double omega_over_v = gamma_s != 0.0 ? (1.0 + kappa) / effective_rolling_radius_m(fz) : 0.0;
       phi = in.phi_per_m - eps_g * omega_over_v * gamma_s;
       phit = in.phi_per_m - omega_over_v * gamma_s;
       zeta0 = 0.0;
@@ -376,12 +385,12 @@ class MagicFormulaModel final : public SteadyStateModel {
       const double kya0_p = kya0 * zeta3 + kEps * sgn_pos(kya0);
       const double kyrp0 = kyg0 / std::max(1.0 - eps_g, kMinOneMinusEps);                  // 4.89
       const double chyp = p_.PHYP1;                                                        // 4.85
-      const double dhyp = (p_.PHYP2 + p_.PHYP3 * dfz) * sgnv;                              // 4.86
+      const double dhyp = p_.PHYP2 + p_.PHYP3 * dfz;                                       // 4.86
       const double ehyp = std::min(p_.PHYP4, 1.0);                                         // 4.87
       double shyp = 0.0;
       if (chyp * dhyp != 0.0) {
         const double bhyp = kyrp0 / (chyp * dhyp * kya0_p);                                 // 4.88
-        shyp = mf_sin(bhyp, chyp, dhyp, ehyp, r0 * phi) * sgnv;                             // 4.80
+        shyp = mf_sin(bhyp, chyp, dhyp, ehyp, r0 * phi);                                    // 4.80
       }
       zeta4 = 1.0 + shyp - svyg / kya_p;                                                    // 4.84
     }
@@ -397,12 +406,12 @@ class MagicFormulaModel final : public SteadyStateModel {
     const double e0y = (p_.PEY1 + p_.PEY2 * dfz) * p_.LEY;
     cy.E_pos = std::min(e0y * (1.0 + p_.PEY5 * gamma_s2 - (p_.PEY3 + p_.PEY4 * gamma_s)), 1.0);   // 4.E24
     cy.E_neg = std::min(e0y * (1.0 + p_.PEY5 * gamma_s2 + (p_.PEY3 + p_.PEY4 * gamma_s)), 1.0);
-    const double fy0 = cy.value(alpha_s) * sgnv;
+    const double fy0 = cy.value(alpha_s);
 
     // Fy0 at gamma = 0, phi = 0 (for Mz', 4.E32 / 4.E74).
     const bool same_as_gamma0 = !turn_slip && gamma == 0.0;
     const Curve cy0 = same_as_gamma0 ? cy : lateral_curve_gamma0(fz, dfz, lmu, kya0);
-    const double fy0_g0 = same_as_gamma0 ? fy0 : cy0.value(alpha_s) * sgnv;
+    const double fy0_g0 = same_as_gamma0 ? fy0 : cy0.value(alpha_s);
 
     // ---- combined slip Fx (4.E50-4.E57) ----
     double gxa = 1.0;
@@ -435,7 +444,6 @@ class MagicFormulaModel final : public SteadyStateModel {
     const double fy = gyk * fy0 + svyk;
 
     // ---- aligning torque (4.E31-4.E49, 4.E71-4.E78) ----
-    const double cos_alpha_p = cos_alpha * sgnv;   // cos(alpha'), alpha' = acos(Vcx / Vc)
     const double lmuy_safe = std::max(lmuy, kMinLambdaMu);
     const double sht = p_.QHZ1 + p_.QHZ2 * dfz + (p_.QHZ3 + p_.QHZ4 * dfz) * gamma_s;        // 4.E35
     const double alpha_t = alpha_s + sht;                                                     // 4.E34
@@ -482,7 +490,7 @@ class MagicFormulaModel final : public SteadyStateModel {
                            ((p_.QDZ8 + p_.QDZ9 * dfz) * (1.0 + p_.PPZ2 * dpi) +
                             (p_.QDZ10 + p_.QDZ11 * dfz) * std::abs(gamma_s)) *
                                gamma_s * p_.LKZC * zeta0) *
-                          lmuy * sgnv * cos_alpha +
+                          lmuy * cos_alpha +
                       zeta8 - 1.0;                                                            // 4.E47
     // Equivalent angles of combined slip (4.E77, 4.E78).
     const double k_ratio2 = sq(kxk / kya_p) * kappa * kappa;
@@ -493,7 +501,7 @@ class MagicFormulaModel final : public SteadyStateModel {
     };
     const double alpha_t_eq = equivalent(alpha_t);
 
-    const double t = dt * mf_cos(bt, ct, et, alpha_t_eq) * cos_alpha_p;                       // 4.E73
+    const double t = dt * mf_cos(bt, ct, et, alpha_t_eq) * cos_alpha;   // cos(alpha') = Vcx / Vc = cos(alpha)                       // 4.E73
     const double mzr = br != 0.0 ? dr * std::cos(cr * std::atan(br * equivalent(alpha_r))) : dr;  // 4.E75
     const double fy_p = gyk * fy0_g0;                                                         // 4.E74
     const double s = r0 * (p_.SSZ1 + p_.SSZ2 * (fy / fz0_) + (p_.SSZ3 + p_.SSZ4 * dfz) * gamma_s) * p_.LS;  // 4.E76

@@ -17,8 +17,8 @@
 //   (Pacejka eq. 4.76, with psi_dot about the downward normal, the frame of its derivation: then a
 //   camber gamma and a spin phi = sin(gamma)/R0 act alike, which is what makes the zeta_0 = 0 /
 //   zeta_4 camber route equal the zeta_0 = 1 route). Hence
-//     phi_MF = phi - eps_gamma * (1 + kappa sgn(Vcx)) sin(gamma) / Re,   Omega / Vcx = (1 + kappa sgn(Vcx)) / Re,
-//     phi_t  = phi - (1 + kappa sgn(Vcx)) sin(gamma) / Re   (pure turn slip -psi_dot/Vcx, used by Mz_phi,90).
+//     phi_MF = phi - eps_gamma * (1 + kappa) sin(gamma) / Re,   Omega / Vcx = (1 + kappa) / Re (rolling forward),
+//     phi_t  = phi - (1 + kappa) sin(gamma) / Re   (pure turn slip -psi_dot/Vcx, used by Mz_phi,90).
 //   phi > 0 (turning counter-clockwise seen from above) acts like positive camber: Fy > 0; the spin
 //   moment opposes the spin (Mz > 0 for phi > 0 when QDZ8 < 0, as in fitted tires and in the
 //   files mf_from_properties writes). MFeval's input phit has the opposite sign (phi = -phit_MFeval
@@ -34,8 +34,17 @@
 //  - Inflation pressure: constant, the file's INFLPRES (NOMPRES if INFLPRES is 0): dpi fixed.
 //  - Speed: only the sign of vcx is used (sgn(0) = +1); no VXLOW low-speed reduction, no speed
 //    dependent friction (LMUV = 0), no input clipping to the file's validity ranges.
-//  - alpha* = tan(alpha) sgn(Vcx), gamma* = sin(gamma) (4.E3, 4.E4); Fy0 changes sign for Vcx < 0
-//    and cos(alpha') = cos(alpha) sgn(Vcx), so the trail reverses with the rolling direction.
+//  - alpha* = tan(alpha), gamma* = sin(gamma) (4.E3, 4.E4), cos(alpha') = cos(alpha): the equations
+//    are evaluated rolling forward only. ROLLING BACKWARD (Vcx < 0) is the tire turned 180 deg about
+//    the vertical axis rolling forward, i.e. the other-side tire (tire_side.hpp) seen from behind:
+//    F(kappa, alpha, gamma, phi) = (-Fx, -Fy, Mz) of on_other_side() forward at (-kappa, -alpha, -gamma,
+//    -phi), which with the side mirror is (-Fx, Fy, -Mz) of this tire forward at (-kappa, alpha, gamma,
+//    phi). So side slip, camber thrust and the turn-slip force keep their sign (camber and phi are the
+//    path curvature, the same in both directions: the brush model's curved base line), the trail, the
+//    residual and the spin moment reverse (the spin moment opposes omega_z in both directions), and
+//    kappa > 0 rolling backward (braking) takes the braking branch. The MF offsets act as the side
+//    mirror treats them (like conicity). The book's alpha* = tan(alpha) sgn(Vcx) with Fy0 reversed
+//    reversed the camber thrust as well (docs/physics.md 4.1).
 //  - Combined-slip equivalent trail/residual angles (4.E77-78) use tan of the angle clamped to
 //    +-(pi/2 - 1e-9) so that they stay finite at |alpha| -> 90 deg.
 //  - MF 5.2 files (FITTYP 6/21): the MF 6.1 equations except the two MF 5.2 ones (MF-Tyre manual, as
@@ -60,9 +69,9 @@ namespace deckhand::tire_model {
 
 // The slip-angle and camber arguments of the equations (MFeval's use-mode tens digit).
 enum class MfSlipArguments {
-  tangent,   // Pacejka 4.E3, 4.E4: alpha* = tan(alpha) sgn(Vcx), gamma* = sin(gamma), cos(alpha') = cos(alpha).
+  tangent,   // Pacejka 4.E3, 4.E4: alpha* = tan(alpha), gamma* = sin(gamma), cos(alpha') = cos(alpha) (forward).
              // The book's MF 6.1 and the project's model (every tire built by the registry).
-  angle,     // alpha* = alpha sgn(Vcx), gamma* = gamma (MFeval use mode x1x, the TNO MF-Tyre convention): for
+  angle,     // alpha* = alpha, gamma* = gamma (MFeval use mode x1x, the TNO MF-Tyre convention): for
              // comparing with such references; rolling-direction handling as in `tangent`.
 };
 
