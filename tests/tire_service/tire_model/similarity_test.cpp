@@ -269,6 +269,25 @@ TEST_F(Similarity, TrailReversesWhenRollingBackward) {
   EXPECT_DOUBLE_EQ(still.mz_Nm, 0.0);
 }
 
+// phi contains the camber spin Omega sin(gamma) / Vcx = (1 + kappa sgn(Vcx)) sin(gamma) / re
+// (tire_types.hpp). A cambered wheel rolling without yaw rate has no turn slip (its path is
+// straight): turn slip on must give what turn slip off gives, the camber counted once.
+TEST_F(Similarity, CamberWithoutYawRateGivesTheSameForceWithTurnSlipOnAndOff) {
+  const double re = model->effective_rolling_radius_m(fz0);
+  for (double vcx : {1.0, -1.0})
+    for (double kappa : {0.0, 0.04})
+      for (double gamma : {0.05, -0.03}) {
+        const double phi = (1.0 + kappa * vcx) * std::sin(gamma) / re;   // yaw rate 0, |vcx| = 1
+        opt.turn_slip = false;
+        const ForceMoment off = eval(kappa, 0.02, fz0, mu0, gamma, phi, vcx);
+        opt.turn_slip = true;
+        const ForceMoment on = eval(kappa, 0.02, fz0, mu0, gamma, phi, vcx);
+        EXPECT_NEAR(on.fy_N, off.fy_N, kExact * fz0) << "vcx " << vcx << " kappa " << kappa << " gamma " << gamma;
+        EXPECT_NEAR(on.fx_N, off.fx_N, kExact * fz0);
+        EXPECT_NEAR(on.mz_Nm, off.mz_Nm, kExact * fz0 * data.properties.unloaded_radius_m);
+      }
+}
+
 TEST_F(Similarity, TurnSlipOffIgnoresPhi) {
   const ForceMoment a = eval(0.05, 0.1, fz0, mu0, 0.0, 5.0);
   const ForceMoment b = eval(0.05, 0.1, fz0, mu0, 0.0, 0.0);

@@ -65,7 +65,13 @@ class SimilarityModel final : public SteadyStateModel {
     const double fz = std::max(in.fz_N, 0.0);
     const double mu = std::max(in.mu, 0.0);
     const bool ls = opt.load_sensitivity;
-    const double phi = opt.turn_slip ? in.phi_per_m : 0.0;
+    // Turn slip = path curvature of the yaw rate alone: phi less the camber spin Omega sin(gamma) / Vcx
+    // it contains (tire_types.hpp), Omega / Vcx = (1 + kappa sgn(Vcx)) / re; camber acts once, through
+    // sh_gamma (as the MF's phi_t, magic_formula.hpp).
+    const double phi =
+        opt.turn_slip ? in.phi_per_m - (1.0 + in.kappa * (in.vcx_mps < 0.0 ? -1.0 : 1.0)) * std::sin(in.gamma_rad) /
+                                           effective_rolling_radius_m(fz)
+                      : 0.0;
 
     const double r_f = mu * fz / (par_.mu0 * par_.fz0_N);               // force ratio
     const double q_phi = par_.turn_peak_q * par_.r0_m * phi;

@@ -45,7 +45,10 @@
 //   Fy = r_F Fy0(lambda_y sigma) sigma_y / sigma. Pure slip reduces to the pure curves, the
 //   small-slip stiffnesses are unchanged, |F| <= mu Fz, and F is exactly parallel to the slip
 //   vector when Fx0 and Fy0 coincide (otherwise tan(angle F) = Fy0/Fx0 tan(angle sigma)).
-// Turn slip (SteadyStateOptions::turn_slip only; phi ignored otherwise):
+// Turn slip (SteadyStateOptions::turn_slip only; phi ignored otherwise). The phi below is the turn
+// slip phi_t = phi_in - (1 + kappa sgn(Vcx)) sin(gamma) / re: the input's camber spin is taken out
+// (camber acts through its own shift above), so a cambered wheel without yaw rate gets the same
+// force and moment with turn slip on and off.
 //   - zeta = cos(atan(q r0 |phi|)) multiplies the lateral peak (mu -> zeta mu for Fy only, so
 //     the cornering stiffness is kept and the peak drops); no data for the longitudinal peak.
 //   - turn-slip lateral force as a horizontal shift of sigma_y, Sh_phi = (C_Fphi / C_Falpha0) phi,
