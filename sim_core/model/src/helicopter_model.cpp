@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "deckhand/sim_core/model/normal_loads.hpp"
+#include "deckhand/tire_model/wheel_models.hpp"
 
 namespace deckhand::sim_core {
 namespace {
@@ -38,6 +39,7 @@ HelicopterModel::HelicopterModel(VehicleParams vehicle, ModelConfig config, Tire
     }
   }
   props_ = {&config_.main_tire.properties, &config_.main_tire.properties, &config_.tail_tire.properties};
+  for (int i = 0; i < kNumWheels; ++i) wheel_tires_[static_cast<std::size_t>(i)] = make_wheel_tire(tires_, config_, i);
 }
 
 std::vector<double> HelicopterModel::initial_state(const InitialConditions& ic) const {
@@ -77,17 +79,12 @@ std::array<bool, kStateSize> HelicopterModel::frame_active_states() const {
   return a;
 }
 
-tire_model::WheelTire HelicopterModel::wheel_tire(int wheel) const { return make_wheel_tire(tires_, config_, wheel); }
+tire_model::WheelTire HelicopterModel::wheel_tire(int wheel) const { return wheel_tires_[static_cast<std::size_t>(wheel)]; }
 
 tire_model::WheelTire make_wheel_tire(const TireSet& tires, const ModelConfig& config, int wheel) {
-  tire_model::WheelTire w;
-  w.steady = tires.steady[static_cast<std::size_t>(wheel)];
-  w.transient = config.transient ? tires.transient[static_cast<std::size_t>(wheel)] : nullptr;
-  const tire_model::TireProperties& pr = wheel == kTail ? config.tail_tire.properties : config.main_tire.properties;
-  w.rolling_resistance_coeff = pr.longitudinal.rolling_resistance_coeff;
-  w.carcass_stiffness_x_N_per_m = pr.longitudinal.carcass_stiffness_N_per_m;
-  w.carcass_stiffness_y_N_per_m = pr.lateral.carcass_stiffness_N_per_m;
-  return w;
+  const auto u = static_cast<std::size_t>(wheel);
+  return tire_model::make_wheel_tire(tire_model::wheel_tire_data(config.main_tire, config.tail_tire, wheel),
+                                     tires.steady[u], config.transient ? tires.transient[u] : nullptr);
 }
 
 ModelOutputs HelicopterModel::outputs(double t_s, const double* x) const {

@@ -3,6 +3,7 @@ deckhand_add_test(tire_model_tests
     model_registry_test.cpp
     magic_formula_test.cpp
     mfeval_reference_test.cpp
+    magic_formula_backward_test.cpp
     tire_side_test.cpp
     similarity_test.cpp
     smiley_horne_test.cpp

@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "deckhand/tire_model/model_registry.hpp"
+#include "deckhand/tire_model/tire_side.hpp"
 #include "deckhand/tire_model/vehicle_tires.hpp"
 #include "deckhand/tire_model/wheel_step.hpp"
 #include "reference_tires.hpp"
@@ -115,6 +117,75 @@ TEST(WheelStep, WithoutSensitivityTheAnswerIsTheSameForceAndZeroSensitivity) {
   EXPECT_EQ(with.force.fy_N, without.force.fy_N);
   EXPECT_EQ(a.x, b.x);
   for (double d : without.sensitivity.d) EXPECT_EQ(d, 0.0);
+}
+
+// Ply steer and conicity of a steady-state tire rolling straight (ply_steer_conicity on). Physics
+// (tire_side.hpp): conicity is the cone's force c Fz, the same in both rolling directions and of
+// opposite sign on the other side; ply steer is a built-in slip angle, C_Falpha alpha_ps for small
+// angles, reversing with the rolling direction and the same on both sides. The transient tire
+// gives the same straight-rolling force.
+TEST(WheelStep, SteadyTireAppliesPlySteerAndConicityOfItsSide) {
+  TireData left = reference_main_tire();
+  left.properties.effects.ply_steer_rad = 0.6 * 3.14159265358979323846 / 180.0;
+  left.properties.effects.conicity_force_per_Fz = 0.01;
+  const TireData right = on_other_side(left);
+  const double fz = left.properties.nominal_load_N;
+  TransientOptions opt;
+  opt.ply_steer_conicity = true;
+  double ply_left = 0.0;
+  const TireData* const sides[] = {&left, &right};
+  for (const TireData* side : sides) {
+    const auto steady = make_steady_state_model("mf", *side);
+    const auto transient = make_transient_model(*steady, *side);
+    auto fy = [&](double vcx, const TransientTireModel* tr, const TransientOptions& o) {
+      ContactKinematics k = at_rest();
+      k.vcx_mps = vcx;
+      k.spin_radps = vcx / steady->effective_rolling_radius_m(fz);
+      TransientState s;
+      return step_wheel(make_wheel_tire(*side, steady.get(), tr), s, k, o, kDt_s, false).force.fy_N;
+    };
+    const double fwd = fy(2.0, nullptr, opt), back = fy(-2.0, nullptr, opt);
+    const double conicity = 0.5 * (fwd + back), ply = 0.5 * (fwd - back);
+    EXPECT_NEAR(conicity, side->properties.effects.conicity_force_per_Fz * fz, 1e-9 * fz);
+    const double c_alpha = steady->characteristics(fz, at_rest().mu, opt.steady).cornering_stiffness_N_per_rad;
+    EXPECT_NEAR(ply, c_alpha * left.properties.effects.ply_steer_rad, 0.01 * c_alpha * left.properties.effects.ply_steer_rad);
+    if (side == &left) ply_left = ply;
+    else EXPECT_NEAR(ply, ply_left, 1e-9 * fz);   // ply steer is not mirrored
+    EXPECT_NEAR(fwd, fy(2.0, transient.get(), opt), 1e-6 * fz);
+    EXPECT_NEAR(back, fy(-2.0, transient.get(), opt), 1e-6 * fz);
+    EXPECT_NEAR(fy(2.0, nullptr, TransientOptions{}), 0.0, 1e-9 * fz);   // effect off: a symmetric tire
+  }
+  EXPECT_LT(left.properties.effects.conicity_force_per_Fz * right.properties.effects.conicity_force_per_Fz, 0.0);
+}
+
+// Rolling resistance comes from the rolling carcass: Fx_rr = -f Fz in the direction the rim turns
+// (Pacejka 2012 sec. 9.2), none for a locked wheel sliding (its drag is the slip force), full for a
+// wheel spinning on the spot; steady and transient tires give the same at the same kinematics.
+TEST(WheelStep, RollingResistanceFollowsTheRimSpeedForSteadyAndTransientTires) {
+  const MainWheel w;
+  const TireProperties& p = reference_main_tire().properties;
+  const double fz = p.nominal_load_N;
+  const double re = w.steady->effective_rolling_radius_m(fz);
+  const double f_fz = p.longitudinal.rolling_resistance_coeff * fz;
+  ASSERT_GT(f_fz, 0.0);
+  struct Case {
+    const char* what;
+    double vcx, spin, expected;
+  };
+  const Case cases[] = {{"rolling forward", 2.0, 2.0 / re, -f_fz},
+                        {"rolling backward", -2.0, -2.0 / re, f_fz},
+                        {"locked, sliding", 1.0, 0.0, 0.0},
+                        {"spinning on the spot", 0.0, 5.0, -f_fz}};
+  for (const Case& c : cases) {
+    ContactKinematics k = at_rest();
+    k.vcx_mps = c.vcx;
+    k.spin_radps = c.spin;
+    for (bool transient : {false, true}) {
+      TransientState s;
+      const WheelAnswer a = step_wheel(w.tire(transient), s, k, TransientOptions{}, kDt_s, false);
+      EXPECT_NEAR(a.rolling_resistance_N, c.expected, 1e-6 * f_fz) << c.what << (transient ? ", transient" : ", steady");
+    }
+  }
 }
 
 // The vehicle's tire side steps every wheel and keeps the states between frames.

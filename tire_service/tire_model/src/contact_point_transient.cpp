@@ -6,6 +6,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "deckhand/tire_model/ply_steer_conicity.hpp"
+#include "deckhand/tire_model/rolling_resistance.hpp"
+
 namespace deckhand::tire_model {
 namespace {
 
@@ -29,9 +32,7 @@ constexpr double kSlipAngleCapMargin_rad = 0.5 * kPi / 180.0;
 constexpr double kUnloadedLoadFraction = 1e-6;
 // The carcass damping reaches its full value at this fraction of Fz0 (0 at Fz = 0).
 constexpr double kDampingFullLoadFraction = 0.05;
-// Speeds for smooth signs (m/s): rolling resistance, ply-steer direction, turn-slip regularisation.
-constexpr double kRollingResistanceSmoothing_mps = 0.05;
-constexpr double kDirectionSmoothing_mps = 0.05;
+// Turn-slip regularisation speed (m/s); rolling resistance and ply steer: their own headers.
 constexpr double kTurnSlipSpeed_mps = 0.05;
 // Floor of a fade speed given as 0 in the data (m/s).
 constexpr double kMinFadeSpeed_mps = 1e-3;
@@ -506,8 +507,7 @@ class ContactPointTransientModel final : public TransientTireModel {
     in.kappa = std::clamp(ax.slip, -1.0, kMaxKappaEvaluated);
     in.alpha_rad = ay.slip;
     if (opt.ply_steer_conicity) {
-      in.alpha_rad = std::clamp(in.alpha_rad + p_.effects.ply_steer_rad * std::tanh(kin.vcx_mps / kDirectionSmoothing_mps),
-                                -kHalfPi, kHalfPi);
+      in.alpha_rad = slip_angle_with_ply_steer_rad(in.alpha_rad, p_.effects.ply_steer_rad, kin.vcx_mps);
     }
     in.gamma_rad = gamma_eff;
     in.phi_per_m = phi;
@@ -525,12 +525,12 @@ class ContactPointTransientModel final : public TransientTireModel {
       f.fy_N += c_y * ay.rate;
     }
     if (opt.rolling_resistance) {
-      out.rolling_resistance_N = -p_.longitudinal.rolling_resistance_coeff * fz * std::tanh(vr / kRollingResistanceSmoothing_mps);
+      out.rolling_resistance_N = rolling_resistance_N(p_.longitudinal.rolling_resistance_coeff, fz, vr);
       f.fx_N += out.rolling_resistance_N;
     } else {
       out.rolling_resistance_N = 0.0;
     }
-    if (opt.ply_steer_conicity) f.fy_N += p_.effects.conicity_force_per_Fz * fz;
+    if (opt.ply_steer_conicity) f.fy_N += conicity_force_N(p_.effects.conicity_force_per_Fz, fz);
     f.mz_Nm += twist_moment;
     out.force = f;
   }

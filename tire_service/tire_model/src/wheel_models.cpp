@@ -6,21 +6,18 @@
 
 namespace deckhand::tire_model {
 
+TireData wheel_tire_data(const TireData& main_tire, const TireData& tail_tire, int wheel) {
+  if (wheel == WheelModels::kTail) return tail_tire;
+  const std::string& side = main_tire.mf.TYRESIDE;
+  const bool mirrored = (side == "LEFT" && wheel == WheelModels::kRightMain) ||
+                        (side == "RIGHT" && wheel == WheelModels::kLeftMain);   // SYMMETRIC: unchanged
+  return mirrored ? on_other_side(main_tire) : main_tire;
+}
+
 WheelModels make_wheel_models(const TireData& main_tire, const TireData& tail_tire, std::string_view main_model,
                               std::string_view tail_model, bool transient) {
   WheelModels w;
-  const std::string& side = main_tire.mf.TYRESIDE;
-  if (side == "LEFT") {
-    w.data[WheelModels::kLeftMain] = main_tire;
-    w.data[WheelModels::kRightMain] = on_other_side(main_tire);
-  } else if (side == "RIGHT") {
-    w.data[WheelModels::kLeftMain] = on_other_side(main_tire);
-    w.data[WheelModels::kRightMain] = main_tire;
-  } else {   // SYMMETRIC
-    w.data[WheelModels::kLeftMain] = main_tire;
-    w.data[WheelModels::kRightMain] = main_tire;
-  }
-  w.data[WheelModels::kTail] = tail_tire;
+  for (int i = 0; i < WheelModels::kCount; ++i) w.data[i] = wheel_tire_data(main_tire, tail_tire, i);
   for (int i = 0; i < WheelModels::kCount; ++i) {
     w.steady[i] = make_steady_state_model(i == WheelModels::kTail ? tail_model : main_model, w.data[i]);
     if (transient) w.transient[i] = make_transient_model(*w.steady[i], w.data[i]);

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "deckhand/tire_model/ply_steer_conicity.hpp"
+#include "deckhand/tire_model/rolling_resistance.hpp"
+
 namespace deckhand::tire_model {
 namespace {
 
@@ -15,6 +18,19 @@ constexpr double kSensitivitySpeedStep_mps = 1e-3;
 constexpr double kSensitivityYawRateStep_radps = 1e-3;
 
 }  // namespace
+
+WheelTire make_wheel_tire(const TireData& data, const SteadyStateModel* steady, const TransientTireModel* transient) {
+  WheelTire w;
+  w.steady = steady;
+  w.transient = transient;
+  const TireProperties& p = data.properties;
+  w.rolling_resistance_coeff = p.longitudinal.rolling_resistance_coeff;
+  w.ply_steer_rad = p.effects.ply_steer_rad;
+  w.conicity_force_per_Fz = p.effects.conicity_force_per_Fz;
+  w.carcass_stiffness_x_N_per_m = p.longitudinal.carcass_stiffness_N_per_m;
+  w.carcass_stiffness_y_N_per_m = p.lateral.carcass_stiffness_N_per_m;
+  return w;
+}
 
 SlipInputs kinematic_slips(const ContactKinematics& k, double rolling_radius_m) {
   const double denom = std::sqrt(k.vcx_mps * k.vcx_mps + kSteadySlipSpeed_mps * kSteadySlipSpeed_mps);
@@ -34,10 +50,13 @@ SlipInputs kinematic_slips(const ContactKinematics& k, double rolling_radius_m) 
 ForceMoment steady_tire_force(const WheelTire& tire, const ContactKinematics& k, const TransientOptions& opt,
                               double& rolling_resistance_N) {
   const double re = tire.steady->effective_rolling_radius_m(k.fz_N);
-  ForceMoment f = tire.steady->evaluate(kinematic_slips(k, re), opt.steady);
-  rolling_resistance_N = opt.rolling_resistance ? -tire.rolling_resistance_coeff * k.fz_N *
-                                                      std::tanh(k.vcx_mps / kSteadyRollingResistanceSignSpeed_mps)
-                                                : 0.0;
+  SlipInputs s = kinematic_slips(k, re);
+  if (opt.ply_steer_conicity) s.alpha_rad = slip_angle_with_ply_steer_rad(s.alpha_rad, tire.ply_steer_rad, k.vcx_mps);
+  ForceMoment f = tire.steady->evaluate(s, opt.steady);
+  if (opt.ply_steer_conicity) f.fy_N += conicity_force_N(tire.conicity_force_per_Fz, k.fz_N);
+  rolling_resistance_N =
+      opt.rolling_resistance ? tire_model::rolling_resistance_N(tire.rolling_resistance_coeff, k.fz_N, re * k.spin_radps)
+                             : 0.0;
   f.fx_N += rolling_resistance_N;
   return f;
 }

@@ -33,6 +33,10 @@ struct WheelModels {
   }
 };
 
+// The tire data of wheel `wheel` (WheelModels index): the main tire as given or on_other_side() of it,
+// the tail tire as given. The one place that decides which main is mirrored.
+TireData wheel_tire_data(const TireData& main_tire, const TireData& tail_tire, int wheel);
+
 // Steady-state models by registry name (model_registry.hpp, which throws for an unknown name) and,
 // if `transient`, the transient model around each.
 WheelModels make_wheel_models(const TireData& main_tire, const TireData& tail_tire, std::string_view main_model,

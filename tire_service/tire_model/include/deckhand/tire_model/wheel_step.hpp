@@ -13,6 +13,7 @@
 #include <array>
 
 #include "deckhand/tire_model/steady_state_model.hpp"
+#include "deckhand/tire_model/tire_data.hpp"
 #include "deckhand/tire_model/tire_types.hpp"
 #include "deckhand/tire_model/transient_model.hpp"
 
@@ -48,23 +49,29 @@ struct WheelAnswer {
 struct WheelTire {
   const SteadyStateModel* steady = nullptr;
   const TransientTireModel* transient = nullptr;
-  double rolling_resistance_coeff = 0.0;      // steady-state tires only (the transient model has its own)
-  double carcass_stiffness_x_N_per_m = 1.0;   // steady-state tires: the equivalent deflections
+  // Steady-state tires only (the transient model takes them from its own tire data):
+  double rolling_resistance_coeff = 0.0;      // f (rolling_resistance.hpp)
+  double ply_steer_rad = 0.0;                 // ply_steer_conicity.hpp, this wheel's side (tire_side.hpp)
+  double conicity_force_per_Fz = 0.0;
+  double carcass_stiffness_x_N_per_m = 1.0;   // the equivalent deflections
   double carcass_stiffness_y_N_per_m = 1.0;
 };
+
+// The WheelTire of a wheel whose tire data (for its side) is `data`.
+WheelTire make_wheel_tire(const TireData& data, const SteadyStateModel* steady, const TransientTireModel* transient);
 
 // Below this contact speed the steady-state slip ratios are regularised (steady tires only;
 // transient tires stay finite by their deflection form).
 constexpr double kSteadySlipSpeed_mps = 0.05;
-// Smooth sign of the rolling speed for a steady-state tire's rolling resistance: tanh(Vcx / this).
-constexpr double kSteadyRollingResistanceSignSpeed_mps = 0.01;
 
 // Slips of a steady-state tire at the contact kinematics (tire_types.hpp definitions), the
 // ratios regularised by sqrt(Vcx^2 + v_reg^2), v_reg = kSteadySlipSpeed_mps, so that they
 // stay finite at standstill.
 SlipInputs kinematic_slips(const ContactKinematics& k, double rolling_radius_m);
 
-// Steady-state tire force at the kinematics, rolling resistance included (opt.rolling_resistance).
+// Steady-state tire force at the kinematics, with rolling resistance (opt.rolling_resistance,
+// rolling_resistance.hpp) and ply steer and conicity (opt.ply_steer_conicity, ply_steer_conicity.hpp)
+// as the transient model applies them.
 // rolling_resistance_N receives the rolling-resistance part of fx_N.
 ForceMoment steady_tire_force(const WheelTire& tire, const ContactKinematics& k, const TransientOptions& opt,
                               double& rolling_resistance_N);

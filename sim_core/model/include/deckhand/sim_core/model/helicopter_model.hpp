@@ -103,8 +103,8 @@ struct FrameInputs {
 };
 
 // The models of one wheel for the tire side (wheel_step.hpp) from a tire set and the model
-// configuration it was built with (transient or steady, the tire data's carcass and rolling
-// resistance). Wheel order kLeft, kRight, kTail.
+// configuration it was built with (transient or steady; the tire data of the wheel's side,
+// tire_model::wheel_tire_data). Wheel order kLeft, kRight, kTail.
 tire_model::WheelTire make_wheel_tire(const TireSet& tires, const ModelConfig& config, int wheel);
 
 struct InitialConditions {
@@ -183,6 +183,7 @@ class HelicopterModel {
   VehicleParams vehicle_;
   ModelConfig config_;
   TireSet tires_;
+  std::array<tire_model::WheelTire, kNumWheels> wheel_tires_{};   // make_wheel_tire, per wheel
   const InputSchedule* inputs_;
   bool castor_locked_;
   const LoadHook* hook_;
