@@ -1,13 +1,9 @@
 // Effect brake_drag (docs/physics.md section 6): residual brake torque on the main wheels.
-#include <cmath>
-
 #include "deckhand/sim_core/effects/effect.hpp"
+#include "deckhand/sim_core/model/wheel_brake.hpp"
 
 namespace deckhand::sim_core {
 namespace {
-
-// Smooth sign of the wheel spin: tanh(Omega / this); 0.05 rad/s is 1.7 cm/s at the rim.
-constexpr double kBrakeDragRegularisation_radps = 0.05;
 
 class BrakeDrag final : public Effect {
  public:
@@ -15,7 +11,7 @@ class BrakeDrag final : public Effect {
   std::string_view description() const override {
     return "Residual brake torque (dragging pads) on each main wheel (Tremblay 2007, DLTV trials; any "
            "aircraft-brake text): a torque of constant magnitude opposing the wheel spin, "
-           "T = -T_d tanh(Omega / 0.05 rad/s), so the main tires roll with a longitudinal slip and "
+           "T = -T_d sgn(Omega) (smoothed as every brake, wheel_brake.hpp), so the main tires roll with a longitudinal slip and "
            "brake the helicopter in the direction it rolls.";
   }
   std::string_view signature() const override { return "rolling direction of the mains"; }
@@ -26,7 +22,7 @@ class BrakeDrag final : public Effect {
   bool has_body_loads() const override { return true; }
   void add_body_loads(const VehicleView& v, const EffectSettings& s, Loads& loads) const override {
     for (int w : {kLeft, kRight}) {
-      loads.wheel_torque_Nm[w] -= s.values[0] * std::tanh(v.spin_radps[w] / kBrakeDragRegularisation_radps);
+      loads.wheel_torque_Nm[w] += brake_torque_Nm(s.values[0], v.spin_radps[w]);
     }
   }
 };

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "deckhand/sim_core/model/normal_loads.hpp"
+#include "deckhand/sim_core/model/wheel_brake.hpp"
 #include "deckhand/tire_model/wheel_models.hpp"
 
 namespace deckhand::sim_core {
@@ -341,7 +342,7 @@ bool HelicopterModel::evaluate(double t_s, const double* x, const FrameInputs* f
   for (int i = 0; i < kNumWheels; ++i) {
     const double re = tires_.steady[i]->effective_rolling_radius_m(o.fz_N[i]);
     const double spin = x[kSpinLeft + i];
-    double torque = -o.tire_W[i].fx_N * re - brake[i] * std::tanh(spin / kBrakeSignSpin_radps) + L.wheel_torque_Nm[i];
+    double torque = -o.tire_W[i].fx_N * re + brake_torque_Nm(brake[i], spin) + L.wheel_torque_Nm[i];
     // Rolling resistance is a moment on the wheel reacting at the axle, not a drive of the
     // spin: take exactly the force the tire model applied back out of the spin torque.
     torque += o.rolling_resistance_N[i] * re;

@@ -18,7 +18,7 @@
 //                               (T_f: Dahl friction state, model_config.hpp)
 //   locked castor: theta_c = 0 held exactly (its states frozen), the whole tail-tire moment
 //                  acts on the body, I_z + I_c turns together.
-//   I_w Omega_dot  = -Fx r_e + Fx_rr r_e - T_brake tanh(Omega / w_reg) + T_effects
+//   I_w Omega_dot  = -Fx r_e + Fx_rr r_e - T_brake tanh(Omega / w_reg) (wheel_brake.hpp) + T_effects
 //                    (the rolling-resistance part Fx_rr = -f Fz of the tire Fx is a
 //                    moment on the wheel, not a spin torque: it is put back)
 //   claw-probe:    F_probe,D = k (p_claw - p_probe) + c (v_claw - v_probe)   (free in yaw)
@@ -53,8 +53,7 @@
 namespace deckhand::sim_core {
 
 constexpr double kStandardGravity_mps2 = 9.80665;
-// Smooth sign of the wheel spin for brake torques: tanh(Omega / this).
-constexpr double kBrakeSignSpin_radps = 0.05;
+// Brake torques: wheel_brake.hpp.
 
 // The tire models of the three wheels (not owned; they must outlive the model).
 struct TireSet {
