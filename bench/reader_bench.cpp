@@ -2,7 +2,7 @@
 // linear). Each benchmark builds a synthetic file of N rows (lines) in memory once and
 // parses it: a measurement CSV (11 columns as the shipped deck trial, a 100 Hz input row
 // and a 25 Hz output row pattern), a rig CSV (the tire-sweep columns) and a .tir file with
-// N extra keys in one section. Reported per row; the complexity fit (oN, oNSquared) tells
+// N extra keys in one section (and one with many sections). Reported per row; the complexity fit (oN, oNSquared) tells
 // linear from quadratic. Run: build/bench/reader_bench --benchmark_filter=Measurement
 #include <benchmark/benchmark.h>
 
@@ -84,7 +84,27 @@ void BM_TirFile(benchmark::State& state) {
   state.SetComplexityN(state.range(0));
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
-BENCHMARK(BM_TirFile)->Arg(20000)->Arg(50000)->Arg(200000)->Unit(benchmark::kMillisecond)->Complexity();
+BENCHMARK(BM_TirFile)->Arg(50000)->Arg(200000)->Arg(1000000)->Unit(benchmark::kMillisecond)->Complexity();
+
+// N/2 keys in one section, then N/2 empty sections: the per-section duplicate check must
+// restart in O(1), not in the size of the largest section so far.
+std::string tir_sections_text(long lines) {
+  std::string s = "[BIG]\n";
+  for (long i = 0; i < lines / 2; ++i) s += "K" + std::to_string(i) + " = 1\n";
+  for (long i = 0; i < lines / 2; ++i) s += "[S" + std::to_string(i) + "]\n";
+  return s;
+}
+
+void BM_TirFileManySections(benchmark::State& state) {
+  const std::string text = tir_sections_text(state.range(0));
+  for (auto _ : state) {
+    auto f = deckhand::tire_io::TirFile::parse(text, "bench.tir");
+    benchmark::DoNotOptimize(f.sections().data());
+  }
+  state.SetComplexityN(state.range(0));
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_TirFileManySections)->Arg(50000)->Arg(200000)->Arg(1000000)->Unit(benchmark::kMillisecond)->Complexity();
 
 }  // namespace
 

@@ -222,5 +222,20 @@ TEST(TirReader, DuplicateSectionNamesBothLines) {
   EXPECT_NE(std::string(e.what()).find("first at line 1"), std::string::npos) << e.what();
 }
 
+TEST(TirReader, DuplicateKeyChecksRestartInEachSectionAfterALargeOne) {
+  // The key set is reset at each section: after 1000 keys in [A], the same names in [B]
+  // are fine, but a repeat inside [B] (other case) is still found, naming its first line.
+  std::string text = "[A]\n";
+  for (int i = 0; i < 1000; ++i) text += "K" + std::to_string(i) + " = 1\n";
+  text += "[B]\nK1 = 2\nK999 = 3\n";
+  const TirFile f = TirFile::parse(text, "big.tir");
+  EXPECT_EQ(f.section("A")->entries.size(), 1000u);
+  EXPECT_DOUBLE_EQ(*f.optional_number("B", "K999"), 3.0);
+  const auto e = expect_error([&] { TirFile::parse(text + "k1 = 4\n", "big.tir"); });
+  EXPECT_EQ(e.line(), 1005);
+  EXPECT_EQ(e.key(), "k1");
+  EXPECT_NE(std::string(e.what()).find("first at line 1003"), std::string::npos) << e.what();
+}
+
 }  // namespace
 }  // namespace deckhand::tire_io
