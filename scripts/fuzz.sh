@@ -3,8 +3,9 @@
 # targets of fuzz/ into build-fuzz/ (the g++ build in build/ is untouched) and runs each
 # for the given time, starting from seed inputs of data/ and tests/data and from the
 # corpus of earlier runs (build-fuzz/corpus/<target>, not committed). Prints executions,
-# corpus size and findings per target; a finding (crash, sanitizer report, leak, timeout,
-# out-of-memory, or a broken reader contract, fuzz/fuzz_support.hpp) is saved under
+# corpus size, coverage (edges/features) and findings per target; a finding (crash,
+# sanitizer report, leak, timeout, out-of-memory, or a broken reader contract,
+# fuzz/fuzz_support.hpp) is saved under
 # build-fuzz/artifacts/<target>/ (emptied at the start of each run) and makes the script
 # exit non-zero. Copy a finding into
 # fuzz/corpus/<target>/ once fixed: the test suite replays that folder.
@@ -63,7 +64,7 @@ seed fuzz_measurement_csv data/measurements/*.csv
 seed fuzz_rig_csv data/rig/*.csv
 
 status=0
-printf "%-22s %12s %10s %8s %s\n" target executions exec/s corpus findings
+printf "%-22s %12s %10s %8s %12s %s\n" target executions exec/s corpus cov/ft findings
 for t in "${targets[@]}"; do
   corpus="$build/corpus/$t"
   artifacts="$build/artifacts/$t"
@@ -85,7 +86,9 @@ for t in "${targets[@]}"; do
   rate=$(grep -a -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | awk '{s += $2} END {print s + 0}')
   size=$(find "$corpus" -type f | wc -l)
   found=$(find "$artifacts" -type f | wc -l)
-  printf "%-22s %12s %10s %8s %s\n" "$t" "$execs" "$rate" "$size" "$found"
+  # Coverage at the end: edges (cov) and features (ft) of libFuzzer's last status line.
+  cov=$(grep -a -o -E 'cov: [0-9]+ ft: [0-9]+' "$log" | tail -1 | awk '{print $2 "/" $4}')
+  printf "%-22s %12s %10s %8s %12s %s\n" "$t" "$execs" "$rate" "$size" "${cov:--}" "$found"
   if [ "$rc" -ne 0 ] || [ "$found" -ne 0 ]; then
     status=1
     echo "fuzz: $t: finding(s) in $artifacts (log: $log):" >&2
