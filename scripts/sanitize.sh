@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Builds the whole project with AddressSanitizer + UndefinedBehaviorSanitizer (g++) in
+# build-asan/ (the normal build/ is untouched) and runs the whole test suite there. Any ASan
+# report (use-after-free, overflow, leak at exit) or UBSan report fails the test that
+# triggered it. The suite's short libFuzzer run is left out (scripts/fuzz.sh builds its own
+# ASan+UBSan clang tree). The sanitizer options below reach every test and every process
+# a test starts through the environment. No suppressions yet (Fast DDS is not instrumented,
+# but ASan's allocator and LeakSanitizer still see its allocations: add a suppression file,
+# through the tests' ENVIRONMENT property, only for a report truly inside a third-party
+# library).
+#
+# Usage: scripts/sanitize.sh [ctest arguments...]
+#   scripts/sanitize.sh                 # configure, build, run everything
+#   scripts/sanitize.sh -R TirReader    # only some tests (the build is still complete)
+# Takes long: see README "Sanitizers" for the measured build and suite times.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${SANITIZE_BUILD_DIR:-build-asan}
+jobs=$(nproc 2>/dev/null || echo 2)
+launcher=()
+if command -v ccache >/dev/null; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+fi
+# Leaks at exit fail a test; UBSan prints where (and aborts: -fno-sanitize-recover).
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:check_initialization_order=1:strict_init_order=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
+start=$(date +%s)
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDECKHAND_SANITIZE=address,undefined \
+  -DDECKHAND_FUZZ_IN_SUITE=OFF "${launcher[@]}" >/dev/null
+nice -n 15 cmake --build "$build" -j"$jobs"
+built=$(date +%s)
+echo "sanitize: build $(( (built - start) / 60 )) min"
+set +e
+ctest --test-dir "$build" -j"$jobs" --output-on-failure --timeout 1200 "$@"
+rc=$?
+set -e
+echo "sanitize: suite $(( ($(date +%s) - built) / 60 )) min, exit $rc"
+exit $rc
