@@ -85,12 +85,11 @@ std::vector<HiddenCase> cases() {
     c.effect_parameters = {{"castor_friction", "torque_Nm", 300.0}};
     v.push_back({"castor_friction on the lateral pivot", c, {"castor_friction"}});
   }
-  {
-    auto c = truth("case2_diagonal", 12.0, 103);
-    c.effects = "+camber";
-    c.effect_parameters = {{"camber", "main_static_camber_deg", 2.6}};
-    v.push_back({"camber on the diagonal move", c, {"camber"}});
-  }
+  // No camber case: the mains are mirrored, so their camber thrusts are equal and opposite and
+  // cancel on the symmetric vehicle in every manoeuvre (one main rolling backward no longer flips
+  // its thrust: the case on the diagonal move found camber only through that MF sign bug). Under
+  // lateral load transfer they differ, but with these tires (camber through PKY6 only, linear in
+  // Fz) exactly as conicity does: not separable from ply_steer_conicity (docs/physics.md 7.3).
   {
     auto c = truth("case2_diagonal", 12.0, 104);
     c.effects = "+ply_steer_conicity";
