@@ -45,6 +45,14 @@ long number_after(const std::string& text, const std::string& key) {
   return p == std::string::npos ? -1 : std::strtol(text.c_str() + p + key.size(), nullptr, 10);
 }
 
+// The 1-minute load average (/proc/loadavg), to state the machine's load with each figure.
+double load_average() {
+  std::ifstream in("/proc/loadavg");
+  double l = 0.0;
+  in >> l;
+  return l;
+}
+
 std::string read(const std::string& p) {
   std::ifstream in(p);
   std::stringstream ss;
@@ -60,10 +68,12 @@ int main(int argc, char** argv) {
   std::vector<double> rates = {1000, 5000, 10000, 20000, 30000, 40000};
   std::string deckhand = DECKHAND_CLI;
   int domain = 79;
+  std::string take_poll_ms = "1";
   app.add_option("--seconds", seconds, "Publishing time per rate");
   app.add_option("--rates", rates, "Message rates to try, msg/s");
   app.add_option("--deckhand", deckhand, "The deckhand tool");
   app.add_option("--domain", domain, "DDS domain");
+  app.add_option("--take-poll", take_poll_ms, "The recorder's --take-poll, ms (0: a wake-up per sample)");
   CLI11_PARSE(app, argc, argv);
   const auto dir = std::filesystem::temp_directory_path() / ("record_bench_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
@@ -75,12 +85,14 @@ int main(int argc, char** argv) {
     po.name = "record_bench";
     dds::Participant participant(po);
     dds::Writer<msg::VehicleState> writer(participant);  // deckhand_frame_writer, as sim_core's
-    std::cout << "rate msg/s | sent | recorded | lost | recorder CPU | CPU per 1000 msg\n";
+    std::cout << "profiles: " << participant.profiles_file() << "\n"
+              << "rate msg/s | sent | recorded | lost (sequence gaps / DDS rejected / DDS lost / queue dropped) | "
+                 "queue high water | recorder CPU | CPU per 1000 msg | load\n";
     for (double rate : rates) {
       launch::ProcessSet set;
       const std::string out = (dir / ("rec_" + std::to_string(static_cast<long>(rate)) + ".mcap")).string();
       const std::string log = out + ".log";
-      const pid_t rec = set.start({"record", deckhand, {"record", "--out", out, "--topics", "VehicleState", "--quiet"}, env, log, "stdout"});
+      const pid_t rec = set.start({"record", deckhand, {"record", "--out", out, "--topics", "VehicleState", "--quiet", "--take-poll", take_poll_ms}, env, log, "stdout"});
       while (!std::filesystem::exists(out + ".part")) std::this_thread::sleep_for(std::chrono::milliseconds(20));
       writer.wait_for_readers(1, std::chrono::seconds(10));
       std::this_thread::sleep_for(std::chrono::milliseconds(300));
@@ -106,11 +118,21 @@ int main(int argc, char** argv) {
       set.wait(rec, std::chrono::seconds(20));
       const std::string text = read(log);
       const long received = number_after(text, "VehicleState: received ");
+      // Where a sample can be lost, each counted by the recorder: a gap in the writer's
+      // sequence numbers (never reached the reader history: SHM port queue or the sender's
+      // segment; or overwritten in a KEEP_LAST history), a DDS rejection (KEEP_ALL history
+      // full: the take thread fell behind), SAMPLE_LOST, a drop at the queue to the writing thread.
       const long gaps = number_after(text, "missing from the writers' sequence ");
+      const long rejected = number_after(text, "rejected ");
+      const long dds_lost = number_after(text, "DDS lost ");
+      const long high_water = number_after(text, "queue high water ");
+      const long dropped = number_after(text, ", dropped ");
       const bool ok = text.find("record: nothing lost") != std::string::npos && received == static_cast<long>(sent);
       std::cout << rate << " (achieved " << static_cast<long>(achieved) << ") | " << sent << " | " << received << " | "
-                << (ok ? 0 : static_cast<long>(sent) - received) << " (gaps " << gaps << ") | " << cpu << " s | "
-                << 1000.0 * cpu / static_cast<double>(sent) * 1e3 << " ms" << (ok ? "" : "  LOSS") << std::endl;
+                << (ok ? 0 : static_cast<long>(sent) - received) << " (" << gaps << " / " << rejected << " / "
+                << dds_lost << " / " << dropped << ") | " << high_water << " | " << cpu << " s | "
+                << 1000.0 * cpu / static_cast<double>(sent) * 1e3 << " ms | " << load_average()
+                << (ok ? "" : "  LOSS") << std::endl;
       last_file = out;
       set.stop_all();
     }

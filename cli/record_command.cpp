@@ -1,7 +1,8 @@
 // `deckhand record --out rec.mcap`: records the DDS topics of a running Deckhand system into
 // MCAP (recorder/record, recorder/README.md). Stops on SIGINT/SIGTERM or after --duration.
 // Signals while recording: SIGUSR1 marks an event (with --event-window: writes the window),
-// SIGUSR2 toggles pause/resume. (SimControl has no recorder command; see recorder/README.md.)
+// SIGUSR2 toggles pause/resume; SimControl SET_PARAMETER recorder_pause / recorder_event do the
+// same over DDS (docs/dds_contract.md; --no-sim-control turns that off).
 #include <signal.h>
 
 #include <atomic>
@@ -47,6 +48,8 @@ struct RecordArgs {
   double event_window_s = 0.0;
   bool paused = false;
   bool quiet = false;
+  double take_poll_ms = 1.0;
+  bool no_sim_control = false;
   std::string scenario;
 };
 
@@ -58,6 +61,7 @@ int run_record(const RecordArgs& a) {
   if (a.domain >= 0) o.capture.participant.domain_id = static_cast<std::uint32_t>(a.domain);
   o.capture.filter.include = record::split_patterns(a.topics);
   o.capture.filter.exclude = record::split_patterns(a.exclude);
+  o.capture.take_poll_period_s = a.take_poll_ms * 1e-3;
   o.writer.compression = mcap::parse_compression(a.compression);
   o.writer.flush_period_s = a.flush_period_s;
   o.writer.chunk_size_bytes = a.chunk_size_bytes;
@@ -66,6 +70,7 @@ int run_record(const RecordArgs& a) {
   if (a.duration_s > 0.0) o.duration_s = a.duration_s;
   o.event_window_s = a.event_window_s;
   o.start_paused = a.paused;
+  o.sim_control = !a.no_sim_control;
   if (!a.scenario.empty()) o.channel_metadata["scenario"] = a.scenario;
 
   std::signal(SIGINT, on_stop);
@@ -127,9 +132,14 @@ void add_record_command(CLI::App& app) {
   cmd->add_option("--event-window", a->event_window_s,
                   "Keep only the last N s in memory and write them when an event is marked (SIGUSR1)")
       ->check(plausible_positive(config::Quantity::kDuration_s));
-  cmd->add_flag("--paused", a->paused, "Start paused (SIGUSR2 resumes)");
+  cmd->add_flag("--paused", a->paused, "Start paused (SIGUSR2 or SimControl recorder_pause 0 resumes)");
   cmd->add_option("--scenario", a->scenario, "Scenario file of the run (kept in the channel metadata, used by mcap export)");
   cmd->add_flag("--quiet", a->quiet, "No status line per second");
+  cmd->add_flag("--no-sim-control", a->no_sim_control,
+                "Ignore the SimControl commands recorder_pause / recorder_event (no extra participant)");
+  cmd->add_option("--take-poll", a->take_poll_ms,
+                  "While samples keep coming, take them in batches this often, ms (0: wake up for every sample)")
+      ->check(CLI::Range(0.0, 50.0));
   cmd->callback([a] {
     const int rc = run_record(*a);
     if (rc != 0) throw CLI::RuntimeError(rc);

@@ -457,19 +457,22 @@
     <!--
       Recorder (issue #11): one raw reader per topic. BEST_EFFORT matches both best-effort and
       reliable writers and never slows a writer with ACKs; infinite deadline and lease accept
-      every writer. Depth 1024 per instance absorbs a recorder thread that falls behind for up
-      to 1024 samples (0.4 s of a lockstep run at 2.6 kHz; depth 64 lost samples on a loaded
-      2-core machine without any SAMPLE_LOST: a KEEP_LAST overwrite is not a loss to DDS, the
-      recorder counts sequence gaps itself). Payload size is not known before discovery (raw
+      every writer. KEEP_ALL, 16384 samples per instance (0.8 s of one writer at 20 000 msg/s;
+      Fast DDS wants max_samples >= max_instances * max_samples_per_instance):
+      the take thread (recorder/record dds_capture.hpp) drains in batches every millisecond, and
+      a descheduled take thread on a loaded machine leaves the samples here. A full history is
+      a SAMPLE_REJECTED the recorder reports (with KEEP_LAST, an overwrite is no loss to DDS:
+      depth 64 lost samples on a loaded 2-core machine without any SAMPLE_LOST; the recorder
+      also counts sequence gaps itself). Payload size is not known before discovery (raw
       types), so histories may reallocate; memory grows only as far as it is used.
     -->
     <data_reader profile_name="deckhand_recorder_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1024</depth></historyQos>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>65536</max_samples>
+          <max_samples>1048576</max_samples>
           <max_instances>64</max_instances>
-          <max_samples_per_instance>1024</max_samples_per_instance>
+          <max_samples_per_instance>16384</max_samples_per_instance>
           <allocated_samples>256</allocated_samples>
         </resourceLimitsQos>
       </topic>

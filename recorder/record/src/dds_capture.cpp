@@ -1,9 +1,13 @@
 #include "deckhand/record/dds_capture.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <map>
 #include <stdexcept>
+#include <thread>
 
+#include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/core/condition/GuardCondition.hpp>
 #include <fastdds/dds/core/condition/StatusCondition.hpp>
 #include <fastdds/dds/core/condition/WaitSet.hpp>
@@ -16,6 +20,7 @@
 namespace deckhand::record {
 
 namespace fdds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
 
 namespace {
 
@@ -23,6 +28,9 @@ std::uint64_t wall_now_ns() {
   return static_cast<std::uint64_t>(
       std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
 }
+
+// Samples per loaned take: one history lock per batch instead of one per sample.
+constexpr std::int32_t kTakeBatch = 256;
 
 std::uint64_t time_ns(const eprosima::fastrtps::rtps::Time_t& t) {
   const std::int64_t ns = t.to_ns();
@@ -38,7 +46,9 @@ struct DdsCapture::Impl {
 };
 
 DdsCapture::DdsCapture(const CaptureOptions& options, SampleQueue& queue)
-    : queue_(queue), impl_(std::make_unique<Impl>()) {
+    : poll_period_(std::chrono::microseconds(std::llround(std::max(0.0, options.take_poll_period_s) * 1e6))),
+      queue_(queue),
+      impl_(std::make_unique<Impl>()) {
   for (const auto& t : contract_topics()) {
     if (options.filter.selects(t.topic)) topics_.push_back(&t);
   }
@@ -86,17 +96,21 @@ void DdsCapture::run() {
   dds::apply_to_current_thread(dds::ThreadOptions{"rec-dds-take", 0});
   fdds::ConditionSeq active;
   const eprosima::fastrtps::Duration_t timeout(0, 100000000);  // 100 ms: notices stop() even without data
-  dds::RawSample raw;
-  fdds::SampleInfo info;
+  fdds::LoanableSequence<dds::RawSample> data;
+  fdds::SampleInfoSeq infos;
+  std::vector<CapturedSample> batch;
   // Newest sequence number taken per (topic, writer).
   std::vector<std::map<eprosima::fastrtps::rtps::GUID_t, std::uint64_t>> newest(readers_.size());
-  for (;;) {
-    active.clear();
-    impl_->wait_set.wait(active, timeout);
-    if (impl_->stop.get_trigger_value()) break;
-    // Take from every reader on each wake-up: cheap when empty, and it clears data_available.
-    for (std::size_t i = 0; i < readers_.size(); ++i) {
-      while (readers_[i]->take_next(raw, &info)) {
+  // Takes everything reader i holds, in loans of up to kTakeBatch samples (one history lock
+  // per loan instead of one per sample), into `batch`. Returns the number taken.
+  auto drain = [&](std::size_t i) {
+    std::size_t n = 0;
+    fdds::DataReader* reader = readers_[i]->native();
+    while (reader->take(data, infos, kTakeBatch) == ReturnCode_t::RETCODE_OK) {
+      std::uint64_t taken = 0;
+      for (fdds::LoanableCollection::size_type j = 0; j < infos.length(); ++j) {
+        const fdds::SampleInfo& info = infos[j];
+        if (!info.valid_data) continue;  // a dispose / unregister notice
         CapturedSample s;
         s.topic_index = static_cast<std::uint16_t>(i);
         const std::uint64_t rx = time_ns(info.reception_timestamp);
@@ -109,10 +123,30 @@ void DdsCapture::run() {
           if (seq > it->second + 1) gaps_[i].fetch_add(seq - it->second - 1, std::memory_order_relaxed);
           if (seq > it->second) it->second = seq;
         }
-        s.bytes.swap(raw.bytes);  // the raw sample gets a fresh buffer on the next take
-        received_[i].fetch_add(1, std::memory_order_relaxed);
-        queue_.push(std::move(s));
+        const auto& bytes = data[j].bytes;
+        s.bytes.assign(bytes.begin(), bytes.end());
+        batch.push_back(std::move(s));
+        ++taken;
       }
+      reader->return_loan(data, infos);
+      received_[i].fetch_add(taken, std::memory_order_relaxed);
+      n += taken;
+    }
+    return n;
+  };
+  for (;;) {
+    active.clear();
+    impl_->wait_set.wait(active, timeout);
+    if (impl_->stop.get_trigger_value()) break;
+    // Drain every reader, hand the batch over, and while samples keep coming, let them gather
+    // in the reader histories for a poll period instead of waking up once per sample.
+    for (;;) {
+      std::size_t taken = 0;
+      for (std::size_t i = 0; i < readers_.size(); ++i) taken += drain(i);
+      if (!batch.empty()) queue_.push_batch(batch);
+      if (poll_period_.count() == 0) break;  // wake-up per sample (measurement only)
+      if (taken == 0 || impl_->stop.get_trigger_value()) break;
+      std::this_thread::sleep_for(poll_period_);
     }
   }
 }

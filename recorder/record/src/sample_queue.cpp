@@ -19,6 +19,23 @@ bool SampleQueue::push(CapturedSample&& s) {
   return true;
 }
 
+std::size_t SampleQueue::push_batch(std::vector<CapturedSample>& batch) {
+  std::size_t dropped = 0;
+  {
+    std::lock_guard<std::mutex> lk(m_);
+    const std::size_t room = max_ > pending_.size() ? max_ - pending_.size() : 0;
+    const std::size_t n = std::min(room, batch.size());
+    pending_.insert(pending_.end(), std::make_move_iterator(batch.begin()),
+                    std::make_move_iterator(batch.begin() + static_cast<std::ptrdiff_t>(n)));
+    dropped = batch.size() - n;
+    dropped_ += dropped;
+    high_water_ = std::max(high_water_, pending_.size());
+  }
+  batch.clear();
+  cv_.notify_one();
+  return dropped;
+}
+
 std::size_t SampleQueue::pop_all(std::vector<CapturedSample>& out, std::chrono::milliseconds timeout) {
   std::unique_lock<std::mutex> lk(m_);
   if (pending_.empty() && !notified_) cv_.wait_for(lk, timeout, [this] { return !pending_.empty() || notified_; });

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -37,6 +38,9 @@ struct CaptureOptions {
   dds::ParticipantOptions participant = named("deckhand_recorder");
   std::string reader_profile = dds::kRecorderReaderProfile;
   TopicFilter filter;
+  // Sleep between drains while samples keep coming, s; 0: wait for every sample (one
+  // wake-up per sample; kept to measure what the batching buys, record_bench --poll 0).
+  double take_poll_period_s = 0.001;
 };
 
 struct TopicCounters {
@@ -68,6 +72,7 @@ class DdsCapture {
  private:
   struct Impl;
   void run();
+  std::chrono::microseconds poll_period_;
   std::unique_ptr<dds::Participant> participant_;
   std::vector<const ContractTopic*> topics_;
   std::vector<std::unique_ptr<dds::RawReader>> readers_;

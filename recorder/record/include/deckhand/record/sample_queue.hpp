@@ -1,5 +1,5 @@
 // SampleQueue: the hand-over from the DDS reading thread to the recorder's writing thread.
-// Multi-producer, one consumer; push() appends under a mutex (no file I/O, no waiting on the
+// Multi-producer, one consumer; push() / push_batch() append under a mutex (no file I/O, no waiting on the
 // consumer), pop_all() swaps the whole pending batch out. Bounded by `max_samples`: a push to a
 // full queue drops the sample and counts it (the recorder reports it as lost), so a stalled
 // disk can never make the DDS side block or grow without limit.
@@ -22,6 +22,9 @@ class SampleQueue {
 
   // False (sample dropped and counted) when the queue holds max_samples already.
   bool push(CapturedSample&& s);
+  // Moves every sample of `batch` in (one lock, one wake-up), as far as the bound allows; the
+  // rest are dropped and counted. Clears `batch`. Returns the number dropped.
+  std::size_t push_batch(std::vector<CapturedSample>& batch);
   // Waits up to `timeout` for samples, then moves every pending sample to the end of `out`
   // (in push order). Returns the number moved.
   std::size_t pop_all(std::vector<CapturedSample>& out, std::chrono::milliseconds timeout);
