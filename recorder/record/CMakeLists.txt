@@ -14,5 +14,7 @@ deckhand_add_library(record
     src/event_window.cpp
     src/dds_capture.cpp
     src/recorder.cpp
+    src/recorder_commands.cpp
+    src/sim_control_listener.cpp
   PUBLIC_DEPS deckhand::mcap deckhand::dds deckhand::idl
 )

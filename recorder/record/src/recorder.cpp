@@ -7,6 +7,8 @@
 #include "deckhand/mcap/records.hpp"
 #include "deckhand/record/event_window.hpp"
 #include "deckhand/record/idl_text.hpp"
+#include "deckhand/record/recorder_commands.hpp"
+#include "deckhand/record/sim_control_listener.hpp"
 
 namespace deckhand::record {
 namespace {
@@ -45,9 +47,21 @@ Recorder::Recorder(RecorderOptions options) : options_(std::move(options)), queu
   event_channel_ = writer_->add_channel(0, kEventTopic, "json", options_.channel_metadata);
   paused_.store(options_.start_paused);
   capture_->start();
+  if (options_.sim_control) {
+    dds::ParticipantOptions po = options_.capture.participant;
+    po.name += "_control";
+    control_ = std::make_unique<SimControlListener>(po, [this](const msg::SimControl& c) {
+      const RecorderCommand rc = recorder_command(c);
+      if (rc == RecorderCommand::kPause) pause();
+      if (rc == RecorderCommand::kResume) resume();
+      if (rc == RecorderCommand::kMarkEvent) mark_event();
+      if (rc != RecorderCommand::kNone) control_commands_.fetch_add(1);
+    });
+  }
 }
 
 Recorder::~Recorder() {
+  control_.reset();
   if (thread_.joinable()) finish();
   capture_->stop();
   if (!finished_) {
@@ -180,6 +194,7 @@ RecorderReport Recorder::report() const {
   r.queue_high_water = queue_.high_water();
   r.events = events_done_.load();
   r.window_dropped = window_dropped_;
+  r.sim_control_commands = control_commands_.load();
   if (finished_) r.files = writer_->closed_files();
   return r;
 }
@@ -196,6 +211,7 @@ std::string RecorderReport::describe() const {
   std::ostringstream os;
   os << "record: " << written << " messages written";
   if (events) os << ", " << events << " event marks";
+  if (sim_control_commands) os << ", " << sim_control_commands << " SimControl commands";
   os << "; queue high water " << queue_high_water << ", dropped " << queue_dropped << "\n";
   for (const auto& t : topics) {
     os << "  " << t.topic << ": received " << t.received << ", written " << t.written;

@@ -14,7 +14,9 @@
 // message even when the topics fall silent.
 //
 // Control (any thread, async-signal-safe: plain atomics): pause()/resume() (samples that
-// arrive while paused are counted and discarded), mark_event(), request_stop(). With an event
+// arrive while paused are counted and discarded), mark_event(), request_stop(). With
+// `sim_control`, also the SimControl commands recorder_pause / recorder_event
+// (recorder_commands.hpp), heard on a participant of their own. With an event
 // window (event_window_s > 0) nothing is written until an event: then the last
 // event_window_s seconds are written (snapshot mode).
 #pragma once
@@ -34,6 +36,8 @@
 
 namespace deckhand::record {
 
+class SimControlListener;
+
 inline constexpr const char* kEventTopic = "deckhand/recorder/event";
 
 struct RecorderOptions {
@@ -44,6 +48,7 @@ struct RecorderOptions {
   std::optional<double> duration_s;     // stop after this long (wall clock from start of run())
   double event_window_s = 0.0;          // > 0: snapshot mode (write only on events)
   bool start_paused = false;
+  bool sim_control = false;             // obey recorder_pause / recorder_event over SimControl
   std::size_t queue_max_samples = 1u << 20;
   std::map<std::string, std::string> channel_metadata;  // added to every channel (e.g. scenario)
 };
@@ -66,6 +71,7 @@ struct RecorderReport {
   std::size_t queue_high_water = 0;
   std::uint64_t events = 0;
   std::uint64_t window_dropped = 0;
+  std::uint64_t sim_control_commands = 0;  // recorder commands obeyed over SimControl
   std::vector<std::string> files;       // files closed
   std::string describe() const;         // multi-line text for the terminal
   bool lossless() const;                // no sequence gap, DDS loss, rejection or queue drop
@@ -109,6 +115,8 @@ class Recorder {
   SampleQueue queue_;
   std::unique_ptr<DdsCapture> capture_;
   std::unique_ptr<mcap::RotatingWriter> writer_;
+  std::unique_ptr<SimControlListener> control_;
+  std::atomic<std::uint64_t> control_commands_{0};
   std::vector<std::uint16_t> channel_of_topic_;
   std::uint16_t event_channel_ = 0;
   std::unique_ptr<std::atomic<std::uint64_t>[]> written_;
