@@ -43,6 +43,13 @@ void list_catalogue() {
   }
   std::cout << "faults (deckhand control fault NAME [VALUE]; 0 clears):\n";
   for (const auto& f : sim_core::node::injectable_faults()) std::cout << "  " << f.name << "  " << f.what << "\n";
+  std::cout << "deckhand replay (start, pause, reset act on it too) and deckhand record (docs/dds_contract.md;\n"
+               "send to --vehicle-id 0):\n"
+               "  replay_rate  (0, 1000]  replay speed factor\n"
+               "  replay_seek_s  [0, ...)  replay position, s after the first message\n"
+               "  replay_step  1 .. 10000  while paused: publish the next N messages\n"
+               "  recorder_pause  1 / 0  pause / resume the recording\n"
+               "  recorder_event  -  mark an event (writes the event window)\n";
 }
 
 int send(const ControlArgs& a) {

@@ -1,6 +1,8 @@
 // `deckhand replay rec.mcap`: republishes a recording on DDS with the original timing
 // (recorder/replay). Keys in a terminal: space pause/resume, n next message (while paused),
-// + / - rate x2 / /2, ] / [ seek +-5 s, 0 back to the start, q quit. Ctrl-C stops.
+// + / - rate x2 / /2, ] / [ seek +-5 s, 0 back to the start, q quit. Ctrl-C stops. SimControl
+// does the same over DDS (START, PAUSE, RESET, replay_rate, replay_seek_s, replay_step:
+// replay_commands.hpp, docs/dds_contract.md; --no-sim-control turns it off).
 #include <poll.h>
 #include <unistd.h>
 
@@ -13,6 +15,7 @@
 #include "cli/commands.hpp"
 #include "cli/option_checks.hpp"
 #include "deckhand/dds/topic_traits.hpp"
+#include "deckhand/replay/replay_commands.hpp"
 #include "deckhand/replay/replayer.hpp"
 #include "deckhand/rsd_terminal/raw_terminal.hpp"
 
@@ -28,6 +31,7 @@ struct ReplayArgs {
   double start_s = 0.0;
   double end_s = 0.0;
   bool loop = false, paused = false, no_clock = false, quiet = false, no_keys = false;
+  bool no_sim_control = false;
   std::string topics, exclude;
   int domain = -1;
   std::string dds_profile = "deckhand_local";
@@ -71,6 +75,13 @@ int run_replay(const ReplayArgs& a) {
   std::signal(SIGINT, on_stop);
   std::signal(SIGTERM, on_stop);
   replay::Replayer r(o);
+  // SimControl steers the replay as the keys do (replay_commands.hpp, docs/dds_contract.md).
+  std::unique_ptr<replay::SimControlSteering> steering;
+  if (!a.no_sim_control) {
+    dds::ParticipantOptions po = o.participant;
+    po.name += "_control";
+    steering = std::make_unique<replay::SimControlSteering>(r, po);
+  }
   std::cout << "replay: " << a.file << ", " << r.topics().size() << " topics, " << r.duration_s() << " s at rate "
             << a.rate << (a.loop ? ", looped" : "") << std::endl;
   std::unique_ptr<rsd_terminal::RawTerminal> raw;
@@ -108,6 +119,10 @@ int run_replay(const ReplayArgs& a) {
   raw.reset();
   if (!a.quiet) std::cerr << "\n";
   std::cout << rep.describe();
+  if (steering) {
+    std::cout << "replay: SimControl commands applied " << steering->applied() << ", refused " << steering->refused()
+              << "\n";
+  }
   return 0;
 }
 
@@ -122,6 +137,8 @@ void add_replay_command(CLI::App& app) {
       ->check(plausible(config::Quantity::kTime_s));
   cmd->add_option("--end", a->end_s, "Stop at this position, s")->check(plausible_positive(config::Quantity::kTime_s));
   cmd->add_flag("--loop", a->loop, "Start again at the end");
+  cmd->add_flag("--no-sim-control", a->no_sim_control,
+                "Ignore SimControl (START, PAUSE, RESET, replay_rate, replay_seek_s, replay_step)");
   cmd->add_flag("--paused", a->paused, "Start paused (space resumes, n steps)");
   cmd->add_option("--topics", a->topics, "Topics to replay: comma-separated globs (default all)");
   cmd->add_option("--exclude", a->exclude, "Topics not to replay (globs)");
