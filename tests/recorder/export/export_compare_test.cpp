@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "../record/recording_support.hpp"
+#include "../support/recording_support.hpp"
 
 namespace deckhand::testing {
 namespace {

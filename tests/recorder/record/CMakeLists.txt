@@ -5,13 +5,8 @@ deckhand_add_test(record_unit_test
   DEPS deckhand::record
   LABELS recorder
 )
-deckhand_add_test(record_system_test
+deckhand_add_recorder_system_test(record_system_test
   SOURCES lossless_test.cpp crash_test.cpp recorder_control_test.cpp
-  DEPS deckhand::record deckhand::launch
-  LABELS recorder dds system
-  TIMEOUT 120
-  SERIAL
+  DEPS deckhand::record
+  PROCESSES sim_core tire_service rsd_controller
 )
-target_compile_definitions(record_system_test PRIVATE DECKHAND_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
-  DECKHAND_CLI="$<TARGET_FILE:deckhand>")
-add_dependencies(record_system_test sim_core tire_service rsd_controller deckhand)

@@ -7,24 +7,10 @@
 #include <filesystem>
 #include <thread>
 
-#include "recording_support.hpp"
+#include "../support/recording_support.hpp"
 
 namespace deckhand::testing {
 namespace {
-
-std::uint64_t wall_ns() {
-  return static_cast<std::uint64_t>(
-      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
-}
-
-bool wait_for_file(const std::string& p, std::chrono::seconds timeout) {
-  const auto until = std::chrono::steady_clock::now() + timeout;
-  while (!std::filesystem::exists(p)) {
-    if (std::chrono::steady_clock::now() > until) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return true;
-}
 
 TEST_F(RecorderSystemTest, KilledRecorderLeavesAFileRecoverableUpToOneFlushPeriodBeforeTheKill) {
   constexpr double kFlushPeriod_s = 0.25;

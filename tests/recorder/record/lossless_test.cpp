@@ -5,7 +5,7 @@
 
 #include <algorithm>
 
-#include "recording_support.hpp"
+#include "../support/recording_support.hpp"
 
 namespace deckhand::testing {
 namespace {

@@ -10,7 +10,7 @@
 #include <regex>
 #include <set>
 
-#include "recording_support.hpp"
+#include "../support/recording_support.hpp"
 
 namespace deckhand::testing {
 namespace {

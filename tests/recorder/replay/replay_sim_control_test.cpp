@@ -8,7 +8,7 @@
 #include <cmath>
 #include <functional>
 
-#include "../record/recording_support.hpp"
+#include "../support/recording_support.hpp"
 #include "deckhand/dds/reader.hpp"
 #include "deckhand/mcap/records.hpp"
 #include "deckhand/mcap/writer.hpp"

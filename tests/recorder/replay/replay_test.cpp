@@ -8,19 +8,10 @@
 #include <filesystem>
 #include <thread>
 
-#include "../record/recording_support.hpp"
+#include "../support/recording_support.hpp"
 
 namespace deckhand::testing {
 namespace {
-
-bool wait_for_file(const std::string& p, std::chrono::seconds timeout) {
-  const auto until = std::chrono::steady_clock::now() + timeout;
-  while (!std::filesystem::exists(p)) {
-    if (std::chrono::steady_clock::now() > until) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return true;
-}
 
 class ReplayTest : public RecorderSystemTest {
  protected:
@@ -32,19 +23,11 @@ class ReplayTest : public RecorderSystemTest {
                    "--record", path("rec.mcap")});
     ASSERT_TRUE(finish(launcher, std::chrono::seconds(60)).ok()) << read_file(path("launch.log"));
   }
-  // Starts a second recorder and waits until it has joined.
+  // A second recorder (replayed.mcap), returned once it has joined.
   pid_t start_second_recorder(const std::vector<std::string>& extra) {
-    std::vector<std::string> args = {"record", "--out", path("replayed.mcap"), "--quiet"};
-    args.insert(args.end(), extra.begin(), extra.end());
-    const pid_t rec = start_cli("record2", args);
-    EXPECT_TRUE(wait_for_file(path("replayed.mcap.part"), std::chrono::seconds(20))) << read_file(path("record2.log"));
-    return rec;
+    return start_recorder("record2", path("replayed.mcap"), extra);
   }
-  void stop_second_recorder(pid_t rec) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    set_.signal(rec, SIGINT);
-    ASSERT_TRUE(finish(rec, std::chrono::seconds(20)).ok()) << read_file(path("record2.log"));
-  }
+  void stop_second_recorder(pid_t rec) { stop_recorder(rec, "record2"); }
 };
 
 TEST_F(ReplayTest, ReplayedVehicleStateStreamEqualsTheRecordedOneSampleForSample) {
