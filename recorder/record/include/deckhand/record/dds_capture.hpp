@@ -38,9 +38,11 @@ struct CaptureOptions {
   dds::ParticipantOptions participant = named("deckhand_recorder");
   std::string reader_profile = dds::kRecorderReaderProfile;
   TopicFilter filter;
-  // Sleep between drains while samples keep coming, s; 0: wait for every sample (one
-  // wake-up per sample; kept to measure what the batching buys, record_bench --poll 0).
-  double take_poll_period_s = 0.001;
+  // Sleep between drains while samples keep coming, s; 0: back to the WaitSet after each
+  // drain (a wake-up per sample when the thread keeps up). `deckhand record` uses 1 ms
+  // (--take-poll; measured by record_bench); `launch --record` keeps 0 (a real-time run at
+  // 1 kHz: not yet measured with polling on a heavily loaded machine).
+  double take_poll_period_s = 0.0;
 };
 
 struct TopicCounters {
