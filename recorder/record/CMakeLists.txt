@@ -15,5 +15,7 @@ deckhand_add_library(record
     src/dds_capture.cpp
     src/recorder.cpp
     src/start_gate.cpp
+    src/recorder_commands.cpp
+    src/sim_control_listener.cpp
   PUBLIC_DEPS deckhand::mcap deckhand::dds deckhand::idl
 )

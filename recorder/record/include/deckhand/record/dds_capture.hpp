@@ -12,6 +12,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -37,6 +38,11 @@ struct CaptureOptions {
   dds::ParticipantOptions participant = named("deckhand_recorder");
   std::string reader_profile = dds::kRecorderReaderProfile;
   TopicFilter filter;
+  // Sleep between drains while samples keep coming, s; 0: back to the WaitSet after each
+  // drain (a wake-up per sample when the thread keeps up). `deckhand record` uses 1 ms
+  // (--take-poll; measured by record_bench); `launch --record` keeps 0 (a real-time run at
+  // 1 kHz: not yet measured with polling on a heavily loaded machine).
+  double take_poll_period_s = 0.0;
 };
 
 struct TopicCounters {
@@ -68,6 +74,7 @@ class DdsCapture {
  private:
   struct Impl;
   void run();
+  std::chrono::microseconds poll_period_;
   std::unique_ptr<dds::Participant> participant_;
   std::vector<const ContractTopic*> topics_;
   std::vector<std::unique_ptr<dds::RawReader>> readers_;
