@@ -12,9 +12,14 @@ const st = {
   keys: new Set(), driving: false, tailLock: false, estop: false,
   trail: [], traces: [], lastScore: null, frames: 0,
   gamepadActive: false,
+  replay: null,                            // the replay status while a recording is shown
+  win: { start: null, end: null, marks: [] },  // export window in the recording's sim time
 };
-// For tests and the latency benchmark: the last drawn claw position and when it was drawn.
-window.deckhandStation = { drawnFrames: 0, lastDrawn: null, history: [], bytesReceived: 0, keyDownAt: null, state: st };
+// For tests and the latency benchmark: the last drawn claw position and when it was drawn;
+// states received, frames drawn, animation frames seen (a state is drawn at most once, on the
+// next animation frame: a burst of states from a loaded network is drawn once).
+window.deckhandStation = { drawnFrames: 0, statesReceived: 0, animationFrames: 0, lastDrawn: null, history: [],
+  bytesReceived: 0, keyDownAt: null, state: st };
 
 // ---------------------------------------------------------------- connection
 function connect() {
@@ -36,9 +41,16 @@ function connect() {
     if (m.type === 'hello') onHello(m);
     else if (m.type === 'state') onState(m);
     else if (m.type === 'error') log(m.message, true);
-    else if (m.type === 'ack') { if (m.what !== 'mark') log('ok: ' + m.what); else log('marked at t = ' + m.t_s.toFixed(2) + ' s'); }
+    else if (m.type === 'ack') {
+      if (m.what === 'mark') {
+        if (m.replay) { st.win.marks.push(m.t_s); showWindow(); }
+        log((m.replay ? 'replay ' : '') + 'marked at t = ' + m.t_s.toFixed(2) + ' s');
+      } else if (m.what !== 'replay') log('ok: ' + m.what);
+    }
     else if (m.type === 'event') log('sent to the simulation: ' + m.what);
     else if (m.type === 'score') onScore(m.score);
+    else if (m.type === 'recordings') onRecordings(m.files);
+    else if (m.type === 'exported') onExported(m);
   };
 }
 
@@ -81,11 +93,17 @@ function onHello(h) {
   updateSliders();
   if (!h.authorized) log('this station needs its token for commands: you may watch only', true);
   if (h.view_only) log('view-only station (replay or observer)');
+  $('replaypanel').style.display = h.replay_available ? '' : 'none';
+  if (h.replay_available) send({ type: 'replay', action: 'list' });
 }
 
 // ---------------------------------------------------------------- state frames
+// A state frame is stored at once (tests, latency probe) and drawn on the next animation frame.
+// The probe peak of states not drawn is carried to the drawn one (a short peak is never lost).
+let pendingState = null, pendingPeak = 0;
 function onState(f) {
   st.frame = f; st.frames++;
+  window.deckhandStation.statesReceived++;
   const vs = f.vs;
   if (vs) {
     const h = window.deckhandStation.history;
@@ -93,6 +111,19 @@ function onState(f) {
       cvx: f.rsd ? f.rsd.carriage_vx_mps : null, cvy: f.rsd ? f.rsd.carriage_vy_mps : null, cmd: f.control ? f.control.cmd : null });
     if (h.length > 600) h.shift();
   }
+  if (pendingState === null) requestAnimationFrame(onAnimationFrame);
+  pendingState = f;
+  pendingPeak = Math.max(pendingPeak, f.probe_peak_N || 0);
+}
+function onAnimationFrame() {
+  window.deckhandStation.animationFrames++;
+  const f = pendingState, peak = pendingPeak;
+  pendingState = null; pendingPeak = 0;
+  if (f) showState(f, peak);
+}
+
+function showState(f, peak) {
+  const vs = f.vs;
   if (vs) {
     const t = vs.stamp.sim_time_s;
     $('simtime').textContent = 't = ' + t.toFixed(2) + ' s';
@@ -101,7 +132,7 @@ function onState(f) {
     if (!last || Math.hypot(vs.x_m - last.x, vs.y_m - last.y) > 0.02 || t < last.t) st.trail.push({ t, x: vs.x_m, y: vs.y_m });
     if (st.trail.length > 3000) st.trail.shift();
     const probe = Math.hypot(vs.probe_fx_N, vs.probe_fy_N);
-    st.traces.push({ t, probe: Math.max(probe, f.probe_peak_N || 0), heading: vs.heading_rad * DEG, castor: vs.castor_rad * DEG });
+    st.traces.push({ t, probe: Math.max(probe, peak), heading: vs.heading_rad * DEG, castor: vs.castor_rad * DEG });
     while (st.traces.length && st.traces[0].t < t - 20) st.traces.shift();
     $('roll').textContent = (vs.deck_roll_rad * DEG).toFixed(2);
     $('pitch').textContent = (vs.deck_pitch_rad * DEG).toFixed(2);
@@ -109,6 +140,7 @@ function onState(f) {
     $('castor').textContent = (vs.castor_rad * DEG).toFixed(1);
     $('heading').textContent = (vs.heading_rad * DEG).toFixed(2);
   }
+  showReplay(f.replay);
   showHealth(f.health, vs, f.vs_age_s);
   showControl(f.control);
   showLiveScore(f.run);
@@ -143,13 +175,20 @@ function showControl(c) {
   $('take').disabled = you; $('release').disabled = !you;
   const cmd = c.cmd;
   $('cmd').textContent = 'command: ' + (c.station_commanding ? (cmd.hold ? 'HOLD' : 'vx ' + cmd.vx_mps.toFixed(2) + ' vy ' + cmd.vy_mps.toFixed(2) + ' m/s') : 'not commanding') +
-    (c.estop ? ' · EMERGENCY STOP' : '') + (c.deadman_tripped ? ' · dead-man hold' : '') + (c.tail_wheel_lock ? ' · tail-wheel lock requested' : '');
+    (c.estop ? ' · EMERGENCY STOP' : '') + (c.deadman_tripped ? ' · dead-man hold' : '') + (lockText());
   const conds = Object.entries(c.conditions).map(([k, v]) => k + ' = ' + v);
   $('conditions').textContent = 'conditions set: ' + (conds.length ? conds.join(', ') : 'none');
   if (st.hello) for (const f of st.hello.catalogue.faults) {
     const cb = $('fault-' + f.name);
     if (cb && document.activeElement !== cb) cb.checked = f.name in c.conditions;
   }
+}
+
+// The pin holds the castor still relative to the body (castor rate exactly 0) once it engaged.
+function lockText() {
+  if (!$('taillock').checked) return '';
+  const vs = st.frame && st.frame.vs;
+  return vs && vs.castor_rate_radps === 0 && Math.abs(vs.castor_rad * DEG) <= 10 ? ' · tail-wheel LOCKED' : ' · tail-wheel lock pulled (engages near centre)';
 }
 
 function scoreTable(s) {
@@ -191,6 +230,46 @@ function onScore(s) {
   p.textContent = s.saved_to ? 'saved: ' + s.saved_to : (s.save_error || '');
   el.appendChild(p);
   log('run ' + s.run + ' scored' + (s.saved_to ? ', saved to ' + s.saved_to : ''));
+}
+
+// ---------------------------------------------------------------- replay and export
+function onRecordings(files) {
+  const sel = $('recordings'), was = sel.value;
+  sel.textContent = '';
+  for (const n of files) { const o = document.createElement('option'); o.value = n; o.textContent = n; if (n === was) o.selected = true; sel.appendChild(o); }
+}
+function showReplay(r) {
+  const was = st.replay;
+  st.replay = r || null;
+  document.body.classList.toggle('replaying', !!r);
+  if (!r) { $('rp-status').textContent = 'live view (no recording open)'; if (was) { st.win = { start: null, end: null, marks: [] }; showWindow(); } return; }
+  if (!was || was.file !== r.file) { st.win = { start: null, end: null, marks: [] }; showWindow(); }
+  const seek = $('rp-seek');
+  seek.min = r.t_first_s; seek.max = r.t_last_s;
+  if (document.activeElement !== seek) seek.value = r.t_s;
+  $('rp-status').textContent = 'REPLAY ' + r.file + ' · t ' + r.t_s.toFixed(2) + ' s of ' + r.t_first_s.toFixed(1) + ' … ' +
+    r.t_last_s.toFixed(1) + ' s · ' + (r.ended ? 'ended' : r.paused ? 'paused' : 'playing') + ' · rate ' + r.rate;
+}
+// The export window: start/end marked explicitly, else the marks made in the replay +- around.
+function exportWindow() {
+  const w = st.win, around = parseFloat($('win-around').value) || 5;
+  let a = w.start, b = w.end;
+  if (w.marks.length) {
+    if (a === null) a = Math.min(...w.marks) - around;
+    if (b === null) b = Math.max(...w.marks) + around;
+  }
+  if (a === null || b === null) return null;
+  if (st.replay) { a = Math.max(a, st.replay.t_first_s); b = Math.min(b, st.replay.t_last_s); }
+  return b > a ? [a, b] : null;
+}
+function showWindow() {
+  const w = exportWindow();
+  $('win-show').textContent = 'window: ' + (w ? w[0].toFixed(2) + ' … ' + w[1].toFixed(2) + ' s' : '-') +
+    (st.win.marks.length ? ' · marks ' + st.win.marks.map((t) => t.toFixed(1)).join(', ') : '');
+}
+function onExported(m) {
+  $('export-result').textContent = 'exported ' + m.rows + ' rows: ' + m.csv + ' (+ ' + m.sidecar.split('/').pop() + ')';
+  log('exported ' + m.from_s.toFixed(2) + ' … ' + m.to_s.toFixed(2) + ' s to ' + m.csv);
 }
 
 // ---------------------------------------------------------------- drawing: deck view
@@ -308,6 +387,7 @@ function draw() {
   ctx.strokeStyle = '#5cf'; ctx.lineWidth = 3; ctx.beginPath();
   ctx.moveTo(gx - r * Math.cos(roll), gy + pitch - r * Math.sin(roll)); ctx.lineTo(gx + r * Math.cos(roll), gy + pitch + r * Math.sin(roll)); ctx.stroke();
   ctx.fillStyle = '#ccd'; ctx.fillText('deck roll/pitch', gx - 38, gy + r + 14);
+  if (st.replay) { ctx.fillStyle = '#40c0ff'; ctx.font = 'bold 18px sans-serif'; ctx.fillText('REPLAY ' + st.replay.file + '  t = ' + vs.stamp.sim_time_s.toFixed(2) + ' s', 16, c.height - 30); ctx.font = '11px sans-serif'; }
   if (ctl && ctl.estop) { ctx.fillStyle = '#ff3030'; ctx.font = 'bold 22px sans-serif'; ctx.fillText('EMERGENCY STOP', 16, 30); ctx.font = '11px sans-serif'; }
   if (f.health && f.health.degraded) { ctx.fillStyle = '#ff6060'; ctx.font = 'bold 14px sans-serif'; ctx.fillText('DEGRADED: ' + f.health.degraded_names.join(', '), 16, 52); ctx.font = '11px sans-serif'; }
   window.deckhandStation.drawnFrames++;
@@ -361,7 +441,7 @@ function typing(e) { return e.target && (e.target.tagName === 'INPUT' && e.targe
 document.addEventListener('keydown', (e) => {
   if (typing(e)) return;
   if (e.code === 'Space') { e.preventDefault(); send({ type: 'estop', on: true }); return; }
-  if (e.code === 'KeyL' && !e.repeat) { $('taillock').checked = !$('taillock').checked; sendDrive(); return; }
+  if (e.code === 'KeyL' && !e.repeat) { $('taillock').checked = !$('taillock').checked; tailLock(); return; }
   if (e.code === 'KeyM' && !e.repeat) { mark(); return; }
   if (KEYS[e.code]) {
     e.preventDefault();
@@ -397,6 +477,13 @@ function gamepadVector() {
 }
 setInterval(() => { if (st.driving && (st.keys.size || st.gamepadActive || gamepadVector())) sendDrive(); }, 33);
 
+// The tail-wheel lock lever: sim_core engages the pin when the castor comes within its
+// tolerance of centre (SimControl tail_wheel_lock); RsdCommand carries the lever too.
+function tailLock() {
+  const on = $('taillock').checked;
+  send({ type: 'sim', command: 'set', argument: 'tail_wheel_lock', value: on ? 1 : 0 });
+  if (st.driving) send({ type: 'drive', vx_mps: 0, vy_mps: 0, tail_wheel_lock: on });
+}
 function mark() { send({ type: 'mark', label: $('marklabel').value || 'mark' }); }
 function updateSliders() {
   $('mu-val').textContent = parseFloat($('mu-set').value).toFixed(2);
@@ -410,7 +497,7 @@ function wire() {
   $('release').addEventListener('click', () => send({ type: 'release_control' }));
   $('estop').addEventListener('click', () => send({ type: 'estop', on: true }));
   $('estop-clear').addEventListener('click', () => send({ type: 'estop', on: false }));
-  $('taillock').addEventListener('change', () => { if (st.driving) send({ type: 'drive', vx_mps: 0, vy_mps: 0, tail_wheel_lock: $('taillock').checked }); });
+  $('taillock').addEventListener('change', tailLock);
   for (const a of ['start', 'pause', 'reset']) $(a).addEventListener('click', () => send({ type: 'sim', command: a }));
   $('load').addEventListener('click', () => send({ type: 'sim', command: 'load', argument: $('scenarios').value }));
   $('mu-apply').addEventListener('click', () => send({ type: 'sim', command: 'set', argument: 'deck_mu', value: parseFloat($('mu-set').value) }));
@@ -424,6 +511,22 @@ function wire() {
   $('clear-faults').addEventListener('click', () => send({ type: 'sim', command: 'fault', argument: 'clear_all', value: 1 }));
   $('mark').addEventListener('click', mark);
   $('endrun').addEventListener('click', () => send({ type: 'end_run' }));
+  $('rec-refresh').addEventListener('click', () => send({ type: 'replay', action: 'list' }));
+  $('rec-open').addEventListener('click', () => { if ($('recordings').value) send({ type: 'replay', action: 'open', file: $('recordings').value }); });
+  $('live').addEventListener('click', () => send({ type: 'replay', action: 'live' }));
+  $('rp-play').addEventListener('click', () => send({ type: 'replay', action: 'play' }));
+  $('rp-pause').addEventListener('click', () => send({ type: 'replay', action: 'pause' }));
+  $('rp-rate').addEventListener('change', () => send({ type: 'replay', action: 'rate', value: parseFloat($('rp-rate').value) }));
+  $('rp-seek').addEventListener('change', () => send({ type: 'replay', action: 'seek', t_s: parseFloat($('rp-seek').value) }));
+  $('rp-go').addEventListener('click', () => send({ type: 'replay', action: 'seek', t_s: parseFloat($('rp-t').value) || 0 }));
+  $('win-start').addEventListener('click', () => { if (st.replay) { st.win.start = st.replay.t_s; showWindow(); } });
+  $('win-end').addEventListener('click', () => { if (st.replay) { st.win.end = st.replay.t_s; showWindow(); } });
+  $('win-around').addEventListener('input', showWindow);
+  $('export').addEventListener('click', () => {
+    const w = exportWindow();
+    if (!w) { log('export: mark events in the replay or set a window start and end first', true); return; }
+    send({ type: 'export', from_s: w[0], to_s: w[1] });
+  });
   for (const id of ['mu-set', 'motion', 'speed']) $(id).addEventListener('input', updateSliders);
   updateSliders();
 }

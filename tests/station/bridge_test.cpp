@@ -143,6 +143,47 @@ TEST(BrowserCommand, ParsesEveryInstructorCommand) {
   EXPECT_EQ(std::get<Mark>(*parse_browser_command(R"({"type":"mark"})", limits()).command).label, "mark");
 }
 
+// Replay and export: recordings by plain name only (never a path from the browser), rates and
+// windows checked before anything reaches the replay.
+TEST(BrowserCommand, ReplayAndExportCommandsParsedAndPathsRefused) {
+  auto replay = [](const char* t) {
+    const ParsedCommand p = parse_browser_command(t, limits());
+    EXPECT_TRUE(p.ok()) << t << ": " << p.error;
+    return p.ok() ? std::get<ReplayRequest>(*p.command) : ReplayRequest{};
+  };
+  EXPECT_EQ(replay(R"({"type":"replay","action":"list"})").action, ReplayAction::kList);
+  EXPECT_EQ(replay(R"({"type":"replay","action":"play"})").action, ReplayAction::kPlay);
+  EXPECT_EQ(replay(R"({"type":"replay","action":"pause"})").action, ReplayAction::kPause);
+  EXPECT_EQ(replay(R"({"type":"replay","action":"live"})").action, ReplayAction::kLive);
+  const ReplayRequest open = replay(R"({"type":"replay","action":"open","file":"run_1.mcap"})");
+  EXPECT_EQ(open.action, ReplayAction::kOpen);
+  EXPECT_EQ(open.file, "run_1.mcap");
+  EXPECT_DOUBLE_EQ(replay(R"({"type":"replay","action":"seek","t_s":12.5})").value, 12.5);
+  EXPECT_DOUBLE_EQ(replay(R"({"type":"replay","action":"rate","value":4})").value, 4.0);
+  const ParsedCommand ex = parse_browser_command(R"({"type":"export","from_s":3,"to_s":5.5})", limits());
+  ASSERT_TRUE(ex.ok()) << ex.error;
+  EXPECT_DOUBLE_EQ(std::get<ExportWindow>(*ex.command).to_s, 5.5);
+
+  for (const char* bad : {R"({"type":"replay","action":"open","file":"../secret.mcap"})",
+                          R"({"type":"replay","action":"open","file":"/tmp/x.mcap"})",
+                          R"({"type":"replay","action":"open","file":"sub/x.mcap"})",
+                          R"({"type":"replay","action":"open","file":".hidden.mcap"})",
+                          R"({"type":"replay","action":"open","file":"x.yaml"})",
+                          R"({"type":"replay","action":"rate","value":100})",
+                          R"({"type":"replay","action":"rate","value":0})",
+                          R"({"type":"replay","action":"seek","t_s":-1})",
+                          R"({"type":"replay","action":"rewind"})",
+                          R"({"type":"export","from_s":5,"to_s":5})",
+                          R"({"type":"export","from_s":5})"}) {
+    const ParsedCommand p = parse_browser_command(bad, limits());
+    EXPECT_FALSE(p.ok()) << bad;
+    EXPECT_NE(p.error.find("command refused: "), std::string::npos) << bad << " -> " << p.error;
+  }
+  EXPECT_TRUE(valid_recording_name("2026-12-16_run.mcap"));
+  EXPECT_FALSE(valid_recording_name("a..b.mcap"));
+  EXPECT_FALSE(valid_recording_name(".mcap"));
+}
+
 TEST(DriveArbiter, OneControllerAtATime) {
   DriveArbiter a(0.3);
   EXPECT_FALSE(a.command(0.0).active);  // nobody: the station does not command

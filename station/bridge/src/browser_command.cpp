@@ -114,6 +114,41 @@ SimRequest sim_request(const json& j, const CommandLimits& limits) {
   throw Refused{"unknown sim command '" + cmd + "' (start, pause, reset, load, set, fault)"};
 }
 
+ReplayRequest replay_request(const json& j) {
+  const std::string action = text(j, "action", 16, true);
+  ReplayRequest r;
+  if (action == "list" || action == "play" || action == "pause" || action == "live") {
+    only(j, {"type", "action"});
+    r.action = action == "list"   ? ReplayAction::kList
+               : action == "play" ? ReplayAction::kPlay
+               : action == "pause" ? ReplayAction::kPause
+                                   : ReplayAction::kLive;
+    return r;
+  }
+  if (action == "open") {
+    only(j, {"type", "action", "file"});
+    r.action = ReplayAction::kOpen;
+    r.file = text(j, "file", 128, true);
+    if (!valid_recording_name(r.file)) {
+      throw Refused{"recording '" + r.file + "' must be a plain file name ending in .mcap (no path)"};
+    }
+    return r;
+  }
+  if (action == "seek") {
+    only(j, {"type", "action", "t_s"});
+    r.action = ReplayAction::kSeek;
+    r.value = number_in(j, "t_s", 0.0, 1e7);
+    return r;
+  }
+  if (action == "rate") {
+    only(j, {"type", "action", "value"});
+    r.action = ReplayAction::kRate;
+    r.value = number_in(j, "value", kMinReplayRate, kMaxReplayRate);
+    return r;
+  }
+  throw Refused{"unknown replay action '" + action + "' (list, open, play, pause, seek, rate, live)"};
+}
+
 BrowserCommand parse(const json& j, const CommandLimits& limits) {
   if (!j.is_object()) throw Refused{"a command must be a JSON object"};
   const std::string type = text(j, "type", 32, true);
@@ -150,13 +185,19 @@ BrowserCommand parse(const json& j, const CommandLimits& limits) {
     only(j, {"type"});
     return EndRun{};
   }
+  if (type == "replay") return replay_request(j);
+  if (type == "export") {
+    only(j, {"type", "from_s", "to_s"});
+    ExportWindow w;
+    w.from_s = number_in(j, "from_s", 0.0, 1e7);
+    w.to_s = number_in(j, "to_s", 0.0, 1e7);
+    if (!(w.to_s > w.from_s)) throw Refused{"field 'to_s' must be after 'from_s'"};
+    return w;
+  }
   throw Refused{"unknown command type '" + type + "'"};
 }
 
-}  // namespace
-
-bool valid_scenario_name(std::string_view name) {
-  constexpr std::string_view ext = ".yaml";
+bool plain_name_with(std::string_view name, std::string_view ext) {
   if (name.size() <= ext.size() || name.substr(name.size() - ext.size()) != ext) return false;
   if (name.front() == '.') return false;
   for (const char c : name) {
@@ -166,6 +207,10 @@ bool valid_scenario_name(std::string_view name) {
   }
   return name.find("..") == std::string_view::npos;
 }
+}  // namespace
+
+bool valid_scenario_name(std::string_view name) { return plain_name_with(name, ".yaml"); }
+bool valid_recording_name(std::string_view name) { return plain_name_with(name, ".mcap"); }
 
 ParsedCommand parse_browser_command(std::string_view text_in, const CommandLimits& limits) {
   ParsedCommand out;

@@ -36,6 +36,12 @@ int main(int argc, char** argv) {
   app.add_flag("--view-only", o.view_only, "Watch only (a replay or an observer): no RsdCommand, no SimControl");
   app.add_flag("--require-token", o.require_token, "Require the printed token even on a loopback address (a shared host)");
   app.add_option("--port-file", o.port_file, "Write the bound port to this file");
+  app.add_option("--recordings-dir", o.recordings_dir,
+                 "Recordings (MCAP of deckhand record / launch --record) the instructor may replay")
+      ->check(CLI::ExistingDirectory);
+  app.add_option("--replay-domain", o.replay_domain, "DDS domain of the replay (default: the live domain + 1)")
+      ->check(CLI::Range(0, 232));
+  app.add_option("--export-dir", o.export_dir, "Where exported windows (measurement CSV + sidecar) go");
   CLI11_PARSE(app, argc, argv);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <ctime>
 #include <deque>
 #include <filesystem>
@@ -25,6 +26,8 @@
 #include "deckhand/station/drive_arbiter.hpp"
 #include "deckhand/station/run_score.hpp"
 #include "deckhand/station/state_json.hpp"
+#include "deckhand/station_node/replay_view.hpp"
+#include "deckhand/station_node/window_export.hpp"
 #include "deckhand/station_server/web_server.hpp"
 
 namespace deckhand::station_node {
@@ -41,6 +44,16 @@ constexpr double kOtherControllerWindow_s = 0.5;  // another RsdCommand writer t
 double now_s() { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); }
 double wall_ms() {
   return std::chrono::duration<double, std::milli>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+// The next tick of a periodic thread. A thread descheduled for several periods (a loaded
+// machine) skips the ticks it missed instead of firing them back to back: a burst of display
+// frames of nearly the same state is useless to a browser (a clean-clone CI run drew 114
+// frames in one second at 30 Hz that way) and a burst of RsdCommands says nothing new.
+Clock::time_point next_tick(Clock::time_point previous, Clock::duration period) {
+  const Clock::time_point now = Clock::now();
+  const Clock::time_point next = previous + period;
+  return next + period < now ? now : next;  // more than a period late: one tick now, then on from it
 }
 
 std::string timestamp() {
@@ -186,6 +199,19 @@ int run_station(const StationOptions& o_in, const std::atomic<bool>& stop) {
     ctl_writer = std::make_unique<dds::Writer<msg::SimControl>>(participant);
   }
   const std::uint32_t vid = o.vehicle_id;
+  std::unique_ptr<ReplayView> replay;
+  if (!o.recordings_dir.empty()) {
+    ReplayViewOptions ro;
+    ro.recordings_dir = o.recordings_dir;
+    ro.domain_id = o.replay_domain >= 0 ? static_cast<std::uint32_t>(o.replay_domain) : participant.domain_id() + 1;
+    if (ro.domain_id == participant.domain_id()) {
+      throw std::runtime_error("station: --replay-domain must differ from the live domain (a live core would read the replay)");
+    }
+    ro.dds_profile = o.dds_profile;
+    ro.vehicle_id = vid;
+    replay = std::make_unique<ReplayView>(ro);
+    spdlog::info("station: recordings of {} replay on DDS domain {}", o.recordings_dir, ro.domain_id);
+  }
 
   // --- web server and browser commands (I/O thread: parse, apply to the arbiter, queue)
   std::unique_ptr<station_server::WebServer> server;
@@ -206,6 +232,7 @@ int run_station(const StationOptions& o_in, const std::atomic<bool>& stop) {
               {"max_speed_mps", limits.max_speed_mps},
               {"deadman_s", o.deadman_s},
               {"display_hz", o.display_hz},
+              {"replay_available", replay != nullptr},
               {"scoring",
                {{"heading_tolerance_deg", scoring.heading_tolerance_deg},
                 {"settle_s", scoring.settle_s},
@@ -273,6 +300,85 @@ int run_station(const StationOptions& o_in, const std::atomic<bool>& stop) {
       reply(session, {{"type", "error"}, {"message", "command refused: this station is view-only (a replay or an observer)"}});
       return;
     }
+    const bool replaying = replay && replay->active();
+    if (replaying && (std::holds_alternative<station::TakeControl>(bc) || std::holds_alternative<station::Drive>(bc))) {
+      reply(session, {{"type", "error"},
+                      {"message", "command refused: the view shows a replay; go back to live to drive"}});
+      return;
+    }
+    if (const auto* rr = std::get_if<station::ReplayRequest>(&bc)) {
+      if (!replay) {
+        reply(session, {{"type", "error"}, {"message", "command refused: no recordings (start the station with --recordings-dir)"}});
+        return;
+      }
+      try {
+        switch (rr->action) {
+          case station::ReplayAction::kList: {
+            reply(session, {{"type", "recordings"}, {"files", replay->list()}});
+            return;
+          }
+          case station::ReplayAction::kOpen: {
+            {
+              std::lock_guard<std::mutex> lk(arb_m);
+              if (arbiter.held()) {
+                spdlog::info("station: replay opened: {} released control, carriage held", arbiter.holder_name());
+                arbiter.release(arbiter.holder());
+              }
+            }
+            replay->open(rr->file);
+            spdlog::info("station: replaying {}", rr->file);
+            if (server) server->broadcast(json{{"type", "event"}, {"what", "replay " + rr->file}, {"wall_ms", wall_ms()}}.dump());
+            break;
+          }
+          case station::ReplayAction::kPlay: replay->play(); break;
+          case station::ReplayAction::kPause: replay->pause(); break;
+          case station::ReplayAction::kSeek: replay->seek_sim_time(rr->value); break;
+          case station::ReplayAction::kRate: replay->set_rate(rr->value); break;
+          case station::ReplayAction::kLive:
+            replay->close();
+            if (server) server->broadcast(json{{"type", "event"}, {"what", "live view"}, {"wall_ms", wall_ms()}}.dump());
+            break;
+        }
+        reply(session, {{"type", "ack"}, {"what", "replay"}, {"replay", replay->status()}});
+      } catch (const std::exception& e) {
+        reply(session, {{"type", "error"}, {"message", std::string("replay: ") + e.what()}});
+      }
+      return;
+    }
+    if (const auto* ew = std::get_if<station::ExportWindow>(&bc)) {
+      if (!replaying) {
+        reply(session, {{"type", "error"}, {"message", "command refused: export works on a replayed recording (open one first)"}});
+        return;
+      }
+      const auto from = replay->log_time_at_or_after(ew->from_s);
+      const auto to = replay->log_time_at_or_before(ew->to_s);
+      if (!from || !to || *to <= *from) {
+        reply(session, {{"type", "error"}, {"message", "command refused: the window holds no recorded state"}});
+        return;
+      }
+      try {
+        const std::string rec = replay->path();
+        char window[64];
+        std::snprintf(window, sizeof window, "_%lld-%lldms", static_cast<long long>(std::llround(ew->from_s * 1e3)),
+                      static_cast<long long>(std::llround(ew->to_s * 1e3)));
+        std::filesystem::create_directories(o.export_dir);
+        const std::string csv =
+            (std::filesystem::path(o.export_dir) / (std::filesystem::path(rec).stem().string() + window + ".csv")).string();
+        const record_export::ExportSummary sum = export_window(rec, *from, *to, csv, vid);
+        const std::string abs_csv = std::filesystem::absolute(csv).string();
+        spdlog::info("station: exported {} ({})", abs_csv, sum.describe());
+        reply(session, {{"type", "exported"},
+                        {"csv", abs_csv},
+                        {"sidecar", std::filesystem::path(abs_csv).replace_extension(".yaml").string()},
+                        {"rows", sum.rows},
+                        {"from_s", ew->from_s},
+                        {"to_s", ew->to_s},
+                        {"summary", sum.describe()}});
+      } catch (const std::exception& e) {
+        reply(session, {{"type", "error"}, {"message", std::string("export failed: ") + e.what()}});
+      }
+      return;
+    }
     if (const auto* tc = std::get_if<station::TakeControl>(&bc)) {
       std::string other;
       {
@@ -306,6 +412,11 @@ int run_station(const StationOptions& o_in, const std::atomic<bool>& stop) {
     } else if (const auto* r = std::get_if<station::SimRequest>(&bc)) {
       queue_control(session, *r);
     } else if (const auto* m = std::get_if<station::Mark>(&bc)) {
+      if (replaying) {  // a mark in the recording's time (for the export window), not in the live run
+        const double ts = replay->status().value("t_s", 0.0);
+        reply(session, {{"type", "ack"}, {"what", "mark"}, {"t_s", ts}, {"replay", true}});
+        return;
+      }
       std::lock_guard<std::mutex> lk(sh.m);
       const double ts = sh.have_vs ? sh.vs.stamp().sim_time_s() : 0.0;
       sh.scorer.mark(ts, m->label);
@@ -428,7 +539,7 @@ int run_station(const StationOptions& o_in, const std::atomic<bool>& stop) {
     auto next = Clock::now();
     msg::RsdCommand cmd;
     while (!threads_stop.load()) {
-      next += period;
+      next = next_tick(next, period);
       std::this_thread::sleep_until(next);
       if (o.view_only) continue;
       station::DriveOutput out;
@@ -482,7 +593,7 @@ int run_station(const StationOptions& o_in, const std::atomic<bool>& stop) {
     msg::TireForces tf;
     msg::Health health;
     while (!threads_stop.load()) {
-      next += period;
+      next = next_tick(next, period);
       std::this_thread::sleep_until(next);
       bool have_vs, have_rs, have_tf, have_health, run_active;
       double peak, other_age, vs_age;
@@ -526,8 +637,25 @@ int run_station(const StationOptions& o_in, const std::atomic<bool>& stop) {
                    {"other_controller", other_age < kOtherControllerWindow_s ? json(other) : json()},
                    {"conditions", cond.set}};
       }
+      json replay_status;
+      if (replay && replay->active()) {
+        // The replayed samples take the live ones' place in the frame; the live run's score waits.
+        const ReplaySnapshot rsnap = replay->take_snapshot();
+        replay_status = replay->status();
+        have_vs = rsnap.have_vs;
+        have_rs = rsnap.have_rs;
+        have_tf = rsnap.have_tf;
+        have_health = rsnap.have_health;
+        vs = rsnap.vs;
+        rs = rsnap.rs;
+        tf = rsnap.tf;
+        health = rsnap.health;
+        peak = rsnap.peak_probe_N;
+        vs_age = 0.0;
+        run_active = false;
+      }
       json frame = {{"type", "state"}, {"wall_ms", wall_ms()}, {"samples", received}, {"scenario", scen},
-                    {"vs_age_s", have_vs ? json(vs_age) : json()}};
+                    {"vs_age_s", have_vs ? json(vs_age) : json()}, {"replay", replay_status}};
       frame["vs"] = have_vs ? station::to_json(vs) : json();
       frame["rsd"] = have_rs ? station::to_json(rs) : json();
       frame["tires"] = have_tf ? station::to_json(tf) : json();
@@ -566,6 +694,7 @@ int run_station(const StationOptions& o_in, const std::atomic<bool>& stop) {
   threads_stop.store(true);
   commander.join();
   display.join();
+  replay.reset();
   const auto st = server->stats();
   server.reset();
   spdlog::info("station: stopped; {} browsers served, {} frames sent, {} dropped (slow browsers), {} VehicleState samples",

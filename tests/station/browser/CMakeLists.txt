@@ -15,5 +15,6 @@ target_include_directories(station_browser_test PRIVATE ${PROJECT_SOURCE_DIR}/te
 target_compile_definitions(station_browser_test PRIVATE
   DECKHAND_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
   STATION_JS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-  STATION_ARTEFACTS_DIR="${CMAKE_CURRENT_BINARY_DIR}/artefacts")
-add_dependencies(station_browser_test station sim_core tire_service)
+  STATION_ARTEFACTS_DIR="${CMAKE_CURRENT_BINARY_DIR}/artefacts"
+  DECKHAND_CLI="$<TARGET_FILE:deckhand>")
+add_dependencies(station_browser_test station sim_core tire_service deckhand)

@@ -4,7 +4,9 @@
 // no console errors, live updates, a key press moves the claw in the simulation and releasing
 // it holds, the emergency stop stops the carriage, a wet-deck injection changes the deck mu
 // sim_core reports, a bad command is refused, the run is scored and saved, a station bound
-// with a token refuses commands without it. Screenshots in STATION_ARTEFACTS_DIR. Every
+// with a token refuses commands without it; a recording of the run (`deckhand record`, the
+// first --record-s seconds) replays in the same view (seek, play, rate) and a window of it
+// exported from the page is read by `deckhand compare`. Screenshots in STATION_ARTEFACTS_DIR. Every
 // process is stopped and its shared-memory files removed in TearDown (ProcessSet).
 #include <gtest/gtest.h>
 
@@ -55,6 +57,12 @@ int wait_port(const std::string& file, std::chrono::seconds timeout) {
   return -1;
 }
 
+// The `deckhand` command line (record, compare), logs <name>.log.
+pid_t start_cli(launch::ProcessSet& set, const std::map<std::string, std::string>& env, const std::string& log,
+                std::vector<std::string> args) {
+  return set.start(launch::ProcessSpec{"deckhand", DECKHAND_CLI, std::move(args), env, log, "stdout"});
+}
+
 TEST_F(StationBrowser, TraineeAndInstructorDriveTheSimulationFromChromium) {
   const std::string chromium = find_chromium();
   if (!on_path("node")) GTEST_SKIP() << "SKIPPED: Node.js (node) is not installed (Debian: nodejs, npm)";
@@ -68,9 +76,17 @@ TEST_F(StationBrowser, TraineeAndInstructorDriveTheSimulationFromChromium) {
   std::filesystem::create_directories(artefacts);
 
   start("tire_service", {"--scenario", sc, "--quiet"});
+  // The recorder joins first (sim_core waits for its readers: nothing of the start is lost).
+  const std::string recordings = path("recordings");
+  std::filesystem::create_directories(recordings);
+  const pid_t recorder = start_cli(set_, env(), path("record.log"), {"record", "--out", recordings + "/live.mcap", "--duration", "12", "--scenario", sc,
+                                            "--topics", "VehicleState,RsdState,TireForces,Health,RsdCommand", "--quiet"});
+  // The replay domain: another of this test's 80..99.
+  const std::string replay_domain = std::to_string(80 + (domain_ - 80 + 10) % 20);
   const pid_t core = start("sim_core", {sc, "--mode", "realtime", "--external-rsd", "--duration", "300", "--quiet",
-                                        "--no-realtime-priority"});
-  start("station", {sc, "--port", "0", "--port-file", path("port1"), "--score-dir", path("scores"), "--display-hz", "30"});
+                                        "--no-realtime-priority", "--extra-readers", "1"});
+  start("station", {sc, "--port", "0", "--port-file", path("port1"), "--score-dir", path("scores"), "--display-hz", "30",
+                    "--recordings-dir", recordings, "--replay-domain", replay_domain, "--export-dir", path("exports")});
   start("station", {sc, "--port", "0", "--port-file", path("port2"), "--score-dir", path("scores2"), "--require-token"});
   const int port1 = wait_port(path("port1"), std::chrono::seconds(20));
   const int port2 = wait_port(path("port2"), std::chrono::seconds(20));
@@ -81,7 +97,7 @@ TEST_F(StationBrowser, TraineeAndInstructorDriveTheSimulationFromChromium) {
                          "/usr/bin/env",
                          {"node", std::string(STATION_JS_DIR) + "/station_browser_test.mjs", "--port",
                           std::to_string(port1), "--token-port", std::to_string(port2), "--chromium", chromium,
-                          "--artefacts", artefacts, "--scores", path("scores")},
+                          "--artefacts", artefacts, "--scores", path("scores"), "--recording", "live.mcap"},
                          env(),
                          path("node.log"),
                          "stdout"};
@@ -91,9 +107,19 @@ TEST_F(StationBrowser, TraineeAndInstructorDriveTheSimulationFromChromium) {
   std::cout << out;
   EXPECT_TRUE(e.ok()) << "browser test failed:\n" << out << "\nstation log:\n" << log_of("station", 3);
   EXPECT_TRUE(set_.running(core)) << "sim_core ended early:\n" << log_of("sim_core", 2);
-  for (const char* shot : {"live_view.png", "after_move.png", "wet_deck.png", "score.png"}) {
+  for (const char* shot : {"live_view.png", "after_move.png", "wet_deck.png", "score.png", "replay_view.png"}) {
     EXPECT_TRUE(std::filesystem::exists(artefacts + "/" + shot)) << shot;
   }
+  EXPECT_TRUE(finish(recorder, std::chrono::seconds(5)).ok()) << read_file(path("record.log"));
+  // The exported window goes into the workbench as a measurement.
+  std::string csv = read_file(artefacts + "/exported_csv.txt");
+  while (!csv.empty() && (csv.back() == '\n' || csv.back() == ' ')) csv.pop_back();
+  ASSERT_FALSE(csv.empty()) << "the page exported no window";
+  const pid_t compare = start_cli(set_, env(), path("compare.log"), {"compare", csv});
+  const launch::ProcessExit ce = finish(compare, std::chrono::seconds(90));
+  const std::string compare_log = read_file(path("compare.log"));
+  std::cout << compare_log;
+  EXPECT_TRUE(ce.ok()) << "deckhand compare refused the exported window:\n" << compare_log;
 }
 
 }  // namespace

@@ -13,6 +13,13 @@
 //   {"type":"sim","command":"fault","argument":"rsd_axis_x_stuck","value":1}
 //   {"type":"mark","label":"claw slipped"}         an event mark in the run
 //   {"type":"end_run"}                             score the run now
+//   {"type":"replay","action":"list"}              the recordings of --recordings-dir
+//   {"type":"replay","action":"open","file":"run1.mcap"}   replay it in the view (paused)
+//   {"type":"replay","action":"play|pause|live"}   live: back to the live simulation
+//   {"type":"replay","action":"seek","t_s":12.5}   to the recorded VehicleState at sim time t_s
+//   {"type":"replay","action":"rate","value":2}    replay rate factor, 1/16 .. 16
+//   {"type":"export","from_s":10,"to_s":25}        the replayed recording's sim-time window
+//                                                  to the measurement CSV + sidecar
 // A refused message yields an error text naming the field and what was expected; nothing of
 // it is applied. Pure: no I/O, no DDS.
 #pragma once
@@ -47,8 +54,22 @@ struct Mark {
   std::string label;
 };
 struct EndRun {};
+enum class ReplayAction { kList, kOpen, kPlay, kPause, kSeek, kRate, kLive };
+struct ReplayRequest {
+  ReplayAction action = ReplayAction::kList;
+  std::string file;   // kOpen: a plain recording name (valid_recording_name)
+  double value = 0.0; // kSeek: sim time, s; kRate: rate factor
+};
+struct ExportWindow {
+  double from_s = 0.0;  // sim time of the replayed recording, s; from_s < to_s
+  double to_s = 0.0;
+};
 
-using BrowserCommand = std::variant<TakeControl, ReleaseControl, Drive, EmergencyStop, SimRequest, Mark, EndRun>;
+constexpr double kMinReplayRate = 1.0 / 16.0;
+constexpr double kMaxReplayRate = 16.0;
+
+using BrowserCommand = std::variant<TakeControl, ReleaseControl, Drive, EmergencyStop, SimRequest, Mark, EndRun,
+                                    ReplayRequest, ExportWindow>;
 
 // What commands are checked against (the node fills it from sim_core's catalogue and the
 // operator parameters).
@@ -75,5 +96,8 @@ ParsedCommand parse_browser_command(std::string_view text, const CommandLimits& 
 // Scenario names a browser may load: a plain "name.yaml" (letters, digits, '_', '-', '.'),
 // no path; sim_core resolves it in its --scenario-dir.
 bool valid_scenario_name(std::string_view name);
+// Recording names a browser may open: a plain "name.mcap" under the same rule (no path, no
+// "..", not hidden); the station resolves it in its --recordings-dir.
+bool valid_recording_name(std::string_view name);
 
 }  // namespace deckhand::station

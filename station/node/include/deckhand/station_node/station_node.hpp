@@ -12,6 +12,9 @@
 //         browser at display_hz (the WebSocket sends happen on the server's I/O thread, so a
 //         browser never blocks DDS); a command thread writes RsdCommand and queued SimControl
 //         (DDS writes never happen on the I/O thread).
+// Replay: with recordings_dir the instructor replays a recording in the same view
+//         (replay_view.hpp; every browser then sees it and driving is refused until "live"),
+//         and exports a sim-time window of it to the measurement CSV (window_export.hpp).
 #pragma once
 
 #include <atomic>
@@ -37,6 +40,12 @@ struct StationOptions {
   bool view_only = false;            // a replay or an observer: no RsdCommand, no SimControl
   bool require_token = false;        // a token even on loopback (a shared host)
   std::string port_file;             // if set: the bound port is written there (tests)
+  // Replay (replay_view.hpp): recordings offered to the instructor (empty: no replay), the DDS
+  // domain they are replayed on (-1: the live domain + 1; never the live one), and where the
+  // exported windows go.
+  std::string recordings_dir;
+  int replay_domain = -1;
+  std::string export_dir = "out/station/exports";
 };
 
 // Runs until `stop`; returns the exit code (0; 1 when the set-up failed, with the reason on stderr).
