@@ -76,6 +76,8 @@ void FrameSession::set_deck_motion(const DeckOverride& deck) {
 }
 
 void FrameSession::set_conditions(const ConditionOverride& conditions) {
+  // The tail-wheel lock pin stops the castor relative to the body when it engages.
+  if (conditions.castor_pinned && !frame_.conditions.castor_pinned) x_[kCastorRate] = 0.0;
   frame_.conditions = conditions;
   frame_.linearised_at = model_->wheel_kinematics(t_s(), x_.data(), &frame_);
 }

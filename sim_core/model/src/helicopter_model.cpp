@@ -145,8 +145,9 @@ void HelicopterModel::kinematics(double t_s, const double* x, const FrameInputs*
   const double psi = x[kHeading];
   const Vec2 v_D{x[kVelX], x[kVelY]};
   const double r = x[kYawRate];
+  const bool pinned = frame != nullptr && frame->conditions.castor_pinned;
   const double th = castor_locked_ ? 0.0 : x[kCastor];
-  const double thd = castor_locked_ ? 0.0 : x[kCastorRate];
+  const double thd = castor_locked_ || pinned ? 0.0 : x[kCastorRate];
   const Vec2 v_B = rotate(v_D, -psi);
 
   // Apparent gravity: g in deck axes from roll (stbd down > 0) and pitch (bow up > 0),
@@ -212,10 +213,11 @@ bool HelicopterModel::evaluate(double t_s, const double* x, const FrameInputs* f
   const double psi = x[kHeading];
   const Vec2 v_D{x[kVelX], x[kVelY]};
   const double r = x[kYawRate];
+  const bool pinned = frame != nullptr && frame->conditions.castor_pinned;  // runtime lock pin
   const double th = castor_locked_ ? 0.0 : x[kCastor];
-  const double thd = castor_locked_ ? 0.0 : x[kCastorRate];
+  const double thd = castor_locked_ || pinned ? 0.0 : x[kCastorRate];
   const CastorFrictionConfig& cf = config_.castor_friction;
-  const bool castor_friction = !castor_locked_ && cf.torque_Nm > 0.0;
+  const bool castor_friction = !castor_locked_ && !pinned && cf.torque_Nm > 0.0;
   const double friction_Nm = castor_friction ? x[kCastorFriction] : 0.0;
   o.castor_friction_moment_Nm = -friction_Nm;
   const Vec2 v_B = rotate(v_D, -psi);
@@ -278,7 +280,7 @@ bool HelicopterModel::evaluate(double t_s, const double* x, const FrameInputs* f
     view.yaw_rate_radps = r;
     view.castor_rad = th;
     view.castor_rate_radps = thd;
-    view.castor_locked = castor_locked_;
+    view.castor_locked = castor_locked_ || pinned;
     for (int i = 0; i < kNumWheels; ++i) view.spin_radps[i] = x[kSpinLeft + i];
     view.contact = o.contact;
     view.tire_force_W = o.tire_W;
@@ -313,7 +315,7 @@ bool HelicopterModel::evaluate(double t_s, const double* x, const FrameInputs* f
   o.castor_pivot_moment_Nm = cross(o.r_contact_B[kTail] - r_piv_B, o.tire_B[kTail]) + o.tire_W[kTail].mz_Nm;
   double r_dot = 0.0;
   double th_ddot = 0.0;
-  if (castor_locked_) {
+  if (castor_locked_ || pinned) {
     mz += cross(o.r_contact_B[kTail], o.tire_B[kTail]) + o.tire_W[kTail].mz_Nm;
     r_dot = mz / (p.yaw_inertia_kgm2 + p.castor.inertia_kgm2);
   } else {

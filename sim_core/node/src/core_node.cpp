@@ -120,6 +120,8 @@ void CoreNode::Impl::sim_command(const msg::SimControl& c, bool& paused) {
       break;
     case msg::SimCommand::RESET:
       session.reset();
+      conditions.model.castor_pinned = false;  // a new castor angle: the pin drops in again near centre
+      session.set_conditions(conditions.model);
       tire_states = {};
       guard.reset_stamps();
       break;
@@ -314,6 +316,7 @@ CoreRunSummary CoreNode::run(const std::atomic<bool>& stop) {
     if (std::unique_ptr<LoadedRun> next = im.loader->take()) {
       im.run.swap(next);
       im.loader->retire(std::move(next));
+      im.conditions.model.castor_pinned = false;  // the new run's castor: the pin drops in again near centre
       im.run->session->set_conditions(im.conditions.model);
       im.tire_states = {};
       im.guard.reset_stamps();
@@ -333,6 +336,8 @@ CoreRunSummary CoreNode::run(const std::atomic<bool>& stop) {
     while (im.ctl_queue.pop(im.ctl)) {
       if (translate::check_sim_control(im.guard, im.g_ctl, im.ctl).accepted()) im.sim_command(im.ctl, paused);
     }
+    // --- the tail-wheel lock pin drops in when the castor is near centre (or is pulled out).
+    if (update_tail_wheel_lock(session.state()[kCastor], im.conditions)) session.set_conditions(im.conditions.model);
     // --- ShipMotion (optional outside deck motion: newest accepted sample).
     if (const msg::ShipMotion* sm = im.ship_in->poll(0)) {
       if (translate::check_ship_motion(im.guard, im.g_ship, *sm).accepted()) {

@@ -10,12 +10,19 @@ constexpr double kDeckMuMin = 0.05;
 constexpr double kDeckMuMax = 1.5;
 // Ship motion level: calm (0) to three times the scenario's motion.
 constexpr double kShipMotionScaleMax = 3.0;
+// Tail-wheel lock pin: how far from centre it may still drop in (a pin in a 10 deg slot is no pin).
+constexpr double kLockToleranceMin_deg = 0.1;
+constexpr double kLockToleranceMax_deg = 10.0;
+constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
 // A probe force sensor bias beyond this is a broken sensor, not a bias.
 constexpr double kProbeBiasMax_N = 1e5;
 
-constexpr std::array<ParameterSpec, 2> kParameters = {{
+constexpr std::array<ParameterSpec, 4> kParameters = {{
     {"deck_mu", kDeckMuMin, kDeckMuMax, "-", "deck friction coefficient (replaces the scenario's)"},
     {"ship_motion_scale", 0.0, kShipMotionScaleMax, "-", "ship motion level: scales deck roll, pitch, accelerations"},
+    {"tail_wheel_lock", 0.0, 1.0, "-", "1: lock lever pulled (the pin engages near castor centre), 0: released"},
+    {"tail_wheel_lock_tolerance_deg", kLockToleranceMin_deg, kLockToleranceMax_deg, "deg",
+     "how far from castor centre the lock pin still engages"},
 }};
 
 constexpr std::array<FaultSpec, 6> kFaults = {{
@@ -29,7 +36,7 @@ constexpr std::array<FaultSpec, 6> kFaults = {{
 
 }  // namespace
 
-const std::array<ParameterSpec, 2>& settable_parameters() { return kParameters; }
+const std::array<ParameterSpec, 4>& settable_parameters() { return kParameters; }
 const std::array<FaultSpec, 6>& injectable_faults() { return kFaults; }
 
 const char* apply_parameter(std::string_view name, double value, RunConditions& c) {
@@ -45,7 +52,32 @@ const char* apply_parameter(std::string_view name, double value, RunConditions& 
     c.model.deck_motion_scale = value;
     return nullptr;
   }
-  return "SET_PARAMETER: unknown parameter (known: deck_mu, ship_motion_scale)";
+  if (name == "tail_wheel_lock") {
+    if (value != 0.0 && value != 1.0) return "SET_PARAMETER tail_wheel_lock: value must be 0 (release) or 1 (lock)";
+    c.tail_wheel_lock.requested = value == 1.0;
+    return nullptr;
+  }
+  if (name == "tail_wheel_lock_tolerance_deg") {
+    if (value < kLockToleranceMin_deg || value > kLockToleranceMax_deg) {
+      return "SET_PARAMETER tail_wheel_lock_tolerance_deg: value outside [0.1, 10] deg";
+    }
+    c.tail_wheel_lock.tolerance_deg = value;
+    return nullptr;
+  }
+  return "SET_PARAMETER: unknown parameter (known: deck_mu, ship_motion_scale, tail_wheel_lock, "
+         "tail_wheel_lock_tolerance_deg)";
+}
+
+bool update_tail_wheel_lock(double castor_rad, RunConditions& c) {
+  bool& pinned = c.model.castor_pinned;
+  if (!c.tail_wheel_lock.requested) {
+    if (!pinned) return false;
+    pinned = false;
+    return true;
+  }
+  if (pinned || std::abs(castor_rad) > c.tail_wheel_lock.tolerance_deg * kRadPerDeg) return false;
+  pinned = true;
+  return true;
 }
 
 const char* apply_fault(std::string_view name, double value, double castor_now_rad, RunConditions& c) {

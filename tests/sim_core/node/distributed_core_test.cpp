@@ -277,5 +277,82 @@ TEST_F(DistributedCore, SimControlLoadsAScenarioSetsTheDeckAndInjectsATireFaultE
   EXPECT_GE(number_after(log, "SimControl commands refused: "), 2) << log;
 }
 
+// The tail-wheel lock at run time (SimControl SET_PARAMETER tail_wheel_lock), lockstep so that
+// the run is exact. case1_lateral started with the castor at +6 deg: the castor swivels out to
+// ~95 deg and, when the claw comes back (t 9-10 s), swings through centre to ~-90 deg. The
+// lever pulled at step 0 must not engage the pin off centre (the run equals the unlocked batch
+// run until the castor first comes within the tolerance, 2 deg); from there on the castor must
+// stay at its angle to the last row, while the unlocked run's castor swings on.
+TEST_F(DistributedCore, TailWheelLockEngagesNearCentreAndHoldsTheCastorAtItsAngle) {
+  constexpr double kToleranceDeg = 2.0;  // TailWheelLock::kDefaultTolerance_deg
+  constexpr double kDuration_s = 12.0;
+  const std::string sc = path("castor6.yaml");
+  {
+    std::ifstream in(scenario("case1_lateral"));
+    std::ofstream out(sc);
+    std::string line;
+    bool replaced = false;
+    while (std::getline(in, line)) {
+      const auto at = line.find("castor_deg: 0.0");
+      if (line.rfind("initial:", 0) == 0 && at != std::string::npos) {
+        line.replace(at, 15, "castor_deg: 6.0");
+        replaced = true;
+      }
+      out << line << "\n";
+    }
+    ASSERT_TRUE(replaced);
+  }
+  start("tire_service", {"--scenario", sc, "--lockstep", "--quiet"});
+  const pid_t core = start("sim_core", {sc, "--mode", "lockstep", "--paused", "--quiet", "--duration",
+                                        std::to_string(kDuration_s), "--out", path("locked.csv")});
+  dds::ParticipantOptions po;
+  po.name = "operator";
+  dds::Participant p(po);
+  dds::Writer<msg::SimControl> ctl(p);
+  ASSERT_TRUE(ctl.wait_for_readers(1, std::chrono::seconds(20)));
+  std::uint64_t seq = 0;
+  auto send = [&](msg::SimCommand c, const std::string& arg = "", double value = 0.0) {
+    msg::SimControl m;
+    m.vehicle_id(1);
+    m.sequence_number(++seq);
+    m.command(c);
+    m.argument(arg);
+    m.value(value);
+    ASSERT_TRUE(ctl.write(m));
+  };
+  send(msg::SimCommand::SET_PARAMETER, "tail_wheel_lock", 0.5);  // neither lock nor release: refused
+  send(msg::SimCommand::SET_PARAMETER, "tail_wheel_lock", 1.0);
+  send(msg::SimCommand::START);
+  const auto e = finish(core, std::chrono::seconds(300));
+  const std::string log = log_of("sim_core", 2);
+  ASSERT_TRUE(e.ok()) << log;
+  EXPECT_GE(number_after(log, "SimControl commands refused: "), 1) << log;
+  const Csv locked = read_csv(path("locked.csv"));
+  const OutputTable free_run = batch_frame(sc, kDuration_s);
+  const std::size_t ci = locked.col("castor_deg");
+  std::size_t fc = 0;
+  while (fc < free_run.names().size() && free_run.names()[fc] != "castor_deg") ++fc;
+  ASSERT_LT(fc, free_run.names().size());
+  const auto& free_castor = free_run.column(fc);
+  ASSERT_GE(locked.rows.size(), free_run.rows());
+  ASSERT_GT(std::abs(locked.rows[0][ci]), kToleranceDeg) << "the scenario must start off centre";
+  // Rows at 50 Hz; the pin engages at a frame (1 kHz) between rows: the first row within the
+  // tolerance is at or after it.
+  std::size_t engaged = 0;
+  while (engaged < free_run.rows() && std::abs(free_castor[engaged]) > kToleranceDeg) {
+    ASSERT_EQ(locked.rows[engaged][ci], free_castor[engaged]) << "row " << engaged << ": the pin engaged off centre";
+    ++engaged;
+  }
+  ASSERT_LT(engaged + 50, free_run.rows()) << "the castor never came within the tolerance";
+  const double pinned = locked.rows[engaged + 1][ci];
+  EXPECT_LE(std::abs(pinned), kToleranceDeg + 0.5);
+  double free_travel = 0.0;
+  for (std::size_t r = engaged + 1; r < free_run.rows(); ++r) {
+    ASSERT_EQ(locked.rows[r][ci], pinned) << "row " << r << ": the locked castor moved";
+    free_travel = std::max(free_travel, std::abs(free_castor[r] - free_castor[engaged + 1]));
+  }
+  EXPECT_GT(free_travel, 0.5) << "unlocked, the castor moves on over the same time (deg): the lock made a difference";
+}
+
 }  // namespace
 }  // namespace deckhand::sim_core

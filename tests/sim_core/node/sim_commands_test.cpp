@@ -15,7 +15,36 @@ bool same(const RunConditions& a, const RunConditions& b) {
   return a.model.deck_mu_set == b.model.deck_mu_set && a.model.deck_mu == b.model.deck_mu &&
          a.model.deck_motion_scale == b.model.deck_motion_scale && a.model.rsd_axis_stuck == b.model.rsd_axis_stuck &&
          a.tire_service_failed == b.tire_service_failed && a.sensors.castor_frozen == b.sensors.castor_frozen &&
-         a.sensors.castor_frozen_rad == b.sensors.castor_frozen_rad && a.sensors.probe_bias_N == b.sensors.probe_bias_N;
+         a.sensors.castor_frozen_rad == b.sensors.castor_frozen_rad && a.sensors.probe_bias_N == b.sensors.probe_bias_N &&
+         a.tail_wheel_lock.requested == b.tail_wheel_lock.requested &&
+         a.tail_wheel_lock.tolerance_deg == b.tail_wheel_lock.tolerance_deg &&
+         a.model.castor_pinned == b.model.castor_pinned;
+}
+
+// The lever engages the pin only within the tolerance of centre (either side), and releasing
+// the lever pulls the pin at once wherever the castor is.
+TEST(SimCommands, TailWheelLockPinEngagesOnlyNearCentreAndReleasesAtOnce) {
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  RunConditions c;
+  EXPECT_FALSE(update_tail_wheel_lock(0.0, c)) << "no lever, no pin";
+  ASSERT_EQ(apply_parameter("tail_wheel_lock", 1.0, c), nullptr);
+  EXPECT_FALSE(c.model.castor_pinned) << "the lever alone does not move the pin";
+  EXPECT_FALSE(update_tail_wheel_lock(20.0 * kDeg, c));
+  EXPECT_FALSE(update_tail_wheel_lock(-2.1 * kDeg, c));
+  EXPECT_FALSE(c.model.castor_pinned);
+  EXPECT_TRUE(update_tail_wheel_lock(-1.9 * kDeg, c));
+  EXPECT_TRUE(c.model.castor_pinned);
+  EXPECT_FALSE(update_tail_wheel_lock(-1.9 * kDeg, c)) << "engaged once";
+  ASSERT_EQ(apply_parameter("tail_wheel_lock", 0.0, c), nullptr);
+  EXPECT_TRUE(update_tail_wheel_lock(-1.9 * kDeg, c));
+  EXPECT_FALSE(c.model.castor_pinned);
+  // A wider tolerance engages farther out.
+  ASSERT_EQ(apply_parameter("tail_wheel_lock_tolerance_deg", 5.0, c), nullptr);
+  ASSERT_EQ(apply_parameter("tail_wheel_lock", 1.0, c), nullptr);
+  EXPECT_TRUE(update_tail_wheel_lock(4.9 * kDeg, c));
+  const RunConditions before = c;
+  EXPECT_NE(apply_parameter("tail_wheel_lock", 0.5, c), nullptr) << "the lever is 0 or 1";
+  EXPECT_TRUE(same(c, before));
 }
 
 TEST(SimCommands, EveryCataloguedParameterAcceptsItsRangeAndRefusesBeyondIt) {

@@ -89,6 +89,11 @@ struct ConditionOverride {
   double deck_mu = 0.0;                  // replaces the scenario's deck friction coefficient
   double deck_motion_scale = 1.0;        // ship motion level: scales deck roll, pitch and accelerations
   std::array<bool, 2> rsd_axis_stuck{};  // carriage axis (deck x, y) braked whatever it is commanded
+  // Tail-wheel lock pin engaged at run time (sim_core/node: only near centre): the castor is held
+  // at its present angle to the body (castor rate 0, friction state frozen) and turns with the
+  // body, as with the scenario's castor_locked but at that angle. The pin's impulse on the yaw
+  // rate when it engages on a turning castor is neglected (the node zeroes the castor rate).
+  bool castor_pinned = false;
 };
 
 // What the vehicle holds over one frame of the frame coupling (docs/coupling.md): the tire
