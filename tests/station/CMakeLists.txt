@@ -10,9 +10,11 @@ deckhand_add_test(station_web_server_test
   DEPS deckhand::station_server
   LABELS station
 )
-# The real-browser test passed here (29 s) but failed once in a clean-clone CI run (frame rate
-# above its bound, a token refusal timed out): opt-in until that is understood.
-option(DECKHAND_BROWSER_TEST "Station real-browser test (chromium + puppeteer-core) in the suite" OFF)
+# The real-browser test (chromium + puppeteer-core; skipped with a message without them). A
+# clean-clone CI run once failed it (a display thread catching up on missed ticks drew 114
+# frames/s; a 3 s wait too short at load 10+): fixed, every wait is on a condition with 30 s.
+# -DDECKHAND_BROWSER_TEST=OFF leaves it out.
+option(DECKHAND_BROWSER_TEST "Station real-browser test (chromium + puppeteer-core) in the suite" ON)
 if(DECKHAND_BROWSER_TEST)
   add_subdirectory(browser)
 endif()

@@ -137,7 +137,7 @@ struct ReplayView::Impl {
     ro.start_paused = paused;
     ro.publish_clock = false;  // the view reads the replayer's position directly
     ro.wait_readers = 1;       // the view's readers matched before the first sample (best effort)
-    ro.wait_timeout_s = 10.0;
+    ro.wait_timeout_s = 30.0;  // discovery of a new replayer's writers on a loaded machine
     replayer = std::make_unique<replay::Replayer>(ro);
     ended.store(false);
     thread = std::thread([this, r = replayer.get()] {

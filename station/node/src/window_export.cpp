@@ -2,15 +2,17 @@
 
 #include <filesystem>
 #include <map>
+#include <set>
 #include <stdexcept>
 
 #include "deckhand/mcap/reader.hpp"
 #include "deckhand/mcap/writer.hpp"
+#include "deckhand/record/cdr_decode.hpp"
 
 namespace deckhand::station_node {
 
 namespace {
-constexpr std::uint64_t kCommandLead_ns = 1'000'000'000;  // RsdCommands kept before the window
+constexpr std::uint64_t kLead_ns = 1'000'000'000;  // RsdCommands and TireForces kept before the window
 }
 
 record_export::ExportSummary export_window(const std::string& recording, std::uint64_t from_log_ns,
@@ -43,9 +45,29 @@ record_export::ExportSummary export_window(const std::string& recording, std::ui
       copy.schema_id = ch.schema_id == 0 ? 0 : schema_ids.at(ch.schema_id);
       channel_ids[id] = w.add_channel(copy);
     }
-    const std::uint64_t lead_from = from_log_ns > kCommandLead_ns ? from_log_ns - kCommandLead_ns : 0;
+    const std::uint64_t lead_from = from_log_ns > kLead_ns ? from_log_ns - kLead_ns : 0;
+    // The measurement starts at its first row (t = 0, the sidecar's initial state): the first
+    // state of the window whose tire answer was recorded (export drops a row without one; a
+    // recording on a loaded machine may have lost a sample).
+    std::set<std::uint64_t> answered;
+    r.for_each_message({{"deckhand/TireForces"}, lead_from, to_log_ns + 1}, [&](const mcap::MessageView& m) {
+      msg::TireForces f;
+      if (record::decode_cdr(m.data, m.size, f) && f.vehicle_id() == vehicle_id) answered.insert(f.stamp().step());
+    });
+    std::uint64_t start_ns = 0;
+    bool found = false;
+    r.for_each_message({{"deckhand/VehicleState"}, from_log_ns, to_log_ns + 1}, [&](const mcap::MessageView& m) {
+      msg::VehicleState s;
+      if (found || !record::decode_cdr(m.data, m.size, s) || s.vehicle_id() != vehicle_id) return;
+      if (answered.count(s.stamp().step()) != 0) {
+        start_ns = m.log_time_ns;
+        found = true;
+      }
+    });
+    if (!found) throw std::runtime_error("export: no state of the window has its tire answer in " + recording);
     r.for_each_message({{}, lead_from, to_log_ns + 1}, [&](const mcap::MessageView& m) {
-      if (m.log_time_ns < from_log_ns && m.channel->topic != "deckhand/RsdCommand") return;
+      const std::string& topic = m.channel->topic;
+      if (m.log_time_ns < start_ns && topic != "deckhand/RsdCommand" && topic != "deckhand/TireForces") return;
       w.write(channel_ids.at(m.channel->id), m.sequence, m.log_time_ns, m.publish_time_ns, m.data, m.size);
     });
     w.close();

@@ -1,10 +1,10 @@
-// The station in a real browser (issue 12): sim_core (external RSD), tire_service and two
-// stations (one on loopback, one that requires its token) in a DDS domain of this test's own
+// The station in a real browser (issue 12): sim_core (external RSD), tire_service and a
+// station that requires its token (the trainee's page has it) in a DDS domain of this test's own
 // (80..99), then station_browser_test.mjs drives Debian's chromium headless through the page:
 // no console errors, live updates, a key press moves the claw in the simulation and releasing
 // it holds, the emergency stop stops the carriage, a wet-deck injection changes the deck mu
-// sim_core reports, a bad command is refused, the run is scored and saved, a station bound
-// with a token refuses commands without it; a recording of the run (`deckhand record`, the
+// sim_core reports, a bad command is refused, the run is scored and saved, a page without the
+// token is refused commands; a recording of the run (`deckhand record`, the
 // first --record-s seconds) replays in the same view (seek, play, rate) and a window of it
 // exported from the page is read by `deckhand compare`. Screenshots in STATION_ARTEFACTS_DIR. Every
 // process is stopped and its shared-memory files removed in TearDown (ProcessSet).
@@ -79,30 +79,34 @@ TEST_F(StationBrowser, TraineeAndInstructorDriveTheSimulationFromChromium) {
   // The recorder joins first (sim_core waits for its readers: nothing of the start is lost).
   const std::string recordings = path("recordings");
   std::filesystem::create_directories(recordings);
-  const pid_t recorder = start_cli(set_, env(), path("record.log"), {"record", "--out", recordings + "/live.mcap", "--duration", "12", "--scenario", sc,
+  const pid_t recorder = start_cli(set_, env(), path("record.log"), {"record", "--out", recordings + "/live.mcap", "--duration", "20", "--scenario", sc,
                                             "--topics", "VehicleState,RsdState,TireForces,Health,RsdCommand", "--quiet"});
   // The replay domain: another of this test's 80..99.
   const std::string replay_domain = std::to_string(80 + (domain_ - 80 + 10) % 20);
   const pid_t core = start("sim_core", {sc, "--mode", "realtime", "--external-rsd", "--duration", "300", "--quiet",
                                         "--no-realtime-priority", "--extra-readers", "1"});
+  // One station (each costs a third of a core reading the 1 kHz topics): it requires its token,
+  // which the trainee's page has; a second page without it may only watch.
   start("station", {sc, "--port", "0", "--port-file", path("port1"), "--score-dir", path("scores"), "--display-hz", "30",
-                    "--recordings-dir", recordings, "--replay-domain", replay_domain, "--export-dir", path("exports")});
-  start("station", {sc, "--port", "0", "--port-file", path("port2"), "--score-dir", path("scores2"), "--require-token"});
-  const int port1 = wait_port(path("port1"), std::chrono::seconds(20));
-  const int port2 = wait_port(path("port2"), std::chrono::seconds(20));
+                    "--recordings-dir", recordings, "--replay-domain", replay_domain, "--export-dir", path("exports"),
+                    "--require-token"});
+  const int port1 = wait_port(path("port1"), std::chrono::seconds(60));
   ASSERT_GT(port1, 0) << log_of("station", 3);
-  ASSERT_GT(port2, 0) << log_of("station", 4);
+  const std::string station_log = log_of("station", 3);
+  const auto at = station_log.find("?token=");
+  ASSERT_NE(at, std::string::npos) << "the station printed no token:\n" << station_log;
+  const std::string token = station_log.substr(at + 7, station_log.find_first_of(" \n", at + 7) - (at + 7));
 
   launch::ProcessSpec js{"node",
                          "/usr/bin/env",
                          {"node", std::string(STATION_JS_DIR) + "/station_browser_test.mjs", "--port",
-                          std::to_string(port1), "--token-port", std::to_string(port2), "--chromium", chromium,
+                          std::to_string(port1), "--token", token, "--chromium", chromium,
                           "--artefacts", artefacts, "--scores", path("scores"), "--recording", "live.mcap"},
                          env(),
                          path("node.log"),
                          "stdout"};
   const pid_t node = set_.start(js);
-  const launch::ProcessExit e = finish(node, std::chrono::seconds(170));
+  const launch::ProcessExit e = finish(node, std::chrono::seconds(220));  // ~50 s idle, 2 min at load 30
   const std::string out = read_file(path("node.log"));
   std::cout << out;
   EXPECT_TRUE(e.ok()) << "browser test failed:\n" << out << "\nstation log:\n" << log_of("station", 3);

@@ -1,7 +1,7 @@
 // Drives Debian's chromium headless (puppeteer-core) through the station page against a live
 // simulation (started by station_browser_test.cpp). Exits 0 when every check passed; prints
 // one line per check. Screenshots into --artefacts.
-//   node station_browser_test.mjs --port P --token-port P2 --chromium PATH --artefacts DIR --scores DIR
+//   node station_browser_test.mjs --port P --token T --chromium PATH --artefacts DIR --scores DIR
 //        --recording NAME (a recording of --recordings-dir the page replays)
 import fs from 'node:fs';
 import path from 'node:path';
@@ -9,10 +9,12 @@ import puppeteer from 'puppeteer-core';
 
 const args = Object.fromEntries(process.argv.slice(2).reduce((a, v, i, all) => (i % 2 ? a : [...a, [v.replace(/^--/, ''), all[i + 1]]]), []));
 const base = `http://127.0.0.1:${args.port}/`;
+const withToken = `${base}?token=${args.token}`;
 // Every wait is on a condition, with a generous timeout: the suite runs on a 2-core machine at
 // a load of 10+ where chromium, the station and sim_core may each stall for seconds. A passing
 // run never waits for a timeout.
 const T = 30000;
+const kCreepMax_mps = 0.003;  // the held carriage's brake creep under a probe load up to 30 kN
 let failed = 0;
 const tStart = Date.now();
 function check(ok, what, detail) {
@@ -27,6 +29,22 @@ async function waitFor(page, fn, arg, timeoutMs, what) {
   } catch (e) {
     check(false, what, 'timed out after ' + timeoutMs + ' ms');
     return false;
+  }
+}
+// A new page at url. On a loaded machine chromium may swap a new page's frame under puppeteer
+// ("detached Frame"): then once more with a fresh page.
+async function openPage(url, setup) {
+  for (let attempt = 1; ; attempt++) {
+    const p = await browser.newPage();
+    if (setup) setup(p);
+    try {
+      await p.goto(url, { waitUntil: 'domcontentloaded', timeout: 60000 });
+      return p;
+    } catch (e) {
+      if (attempt >= 3) throw e;
+      console.log(`opening ${url} failed (${e.message}); again`);
+      await p.close().catch(() => {});
+    }
   }
 }
 // A DOM click (the element's own click()): the page updates at the display rate, so a mouse
@@ -45,16 +63,18 @@ const browser = await puppeteer.launch({
   args: ['--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage', '--no-first-run', '--disable-extensions',
     '--disable-background-timer-throttling', '--disable-renderer-backgrounding', '--disable-backgrounding-occluded-windows'],
   defaultViewport: { width: 1150, height: 1000 },
+  timeout: 120000,          // chromium's start took 30 s at load 30 (puppeteer's default: 30 s)
+  protocolTimeout: 240000,
 });
 console.log(`chromium started in ${((Date.now() - tStart) / 1000).toFixed(1)} s`);
 const consoleErrors = [];
 try {
-  const page = await browser.newPage();
-  page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warn') consoleErrors.push(m.type() + ': ' + m.text()); });
-  page.on('pageerror', (e) => consoleErrors.push('page error: ' + e.message));
-  page.on('requestfailed', (r) => consoleErrors.push('request failed: ' + r.url()));
   const t0 = Date.now();
-  await page.goto(base, { waitUntil: 'domcontentloaded', timeout: 60000 });
+  const page = await openPage(withToken, (p) => {
+    p.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warn') consoleErrors.push(m.type() + ': ' + m.text()); });
+    p.on('pageerror', (e) => consoleErrors.push('page error: ' + e.message));
+    p.on('requestfailed', (r) => consoleErrors.push('request failed: ' + r.url()));
+  });
   console.log(`page loaded in ${((Date.now() - t0) / 1000).toFixed(1)} s`);
 
   // 1. live state updates
@@ -98,7 +118,11 @@ try {
   const released = await frame(page);
   await page.waitForFunction((t0) => window.deckhandStation.state.frame.vs.stamp.sim_time_s > t0 + 1.0, { timeout: T, polling: 50 }, released.t).catch(() => {});
   const held = await frame(page);
-  check(Math.abs(held.claw_x - released.claw_x) < 0.005 && held.t > released.t + 0.9, 'releasing the key holds the carriage',
+  // Held, the carriage brake is viscous (1e7 N s/m: 1 mm/s of creep per 10 kN of probe load,
+  // data/vehicles): over however long a loaded machine takes, the claw creeps at most a few mm/s,
+  // against the 60 mm/s it was driven at.
+  const creep = (a, b, key) => Math.abs(b[key] - a[key]) / Math.max(b.t - a.t, 1e-9);
+  check(creep(released, held, 'claw_x') < kCreepMax_mps && held.t > released.t + 0.9, 'releasing the key holds the carriage',
     `claw x ${released.claw_x.toFixed(4)} -> ${held.claw_x.toFixed(4)} m over ${(held.t - released.t).toFixed(2)} s of sim time`);
 
   // 3. emergency stop while the key is still held
@@ -113,7 +137,7 @@ try {
   const stopped2 = await frame(page);
   const keyStillHeld = await page.evaluate(() => window.deckhandStation.state.keys.has('ArrowRight'));
   await page.keyboard.up('ArrowRight');
-  check(keyStillHeld && stopped2.control.estop && Math.hypot(stopped2.cvx, stopped2.cvy) < 0.005 && Math.abs(stopped2.claw_y - stopped1.claw_y) < 0.005,
+  check(keyStillHeld && stopped2.control.estop && Math.hypot(stopped2.cvx, stopped2.cvy) < 0.005 && creep(stopped1, stopped2, 'claw_y') < kCreepMax_mps,
     'emergency stop stops the carriage (key still held)',
     `|v| ${Math.hypot(stopped2.cvx, stopped2.cvy).toFixed(4)} m/s, claw y ${stopped1.claw_y.toFixed(4)} -> ${stopped2.claw_y.toFixed(4)} m over ${(stopped2.t - stopped1.t).toFixed(2)} s`);
   await click(page, '#estop-clear');
@@ -188,12 +212,12 @@ try {
     await click(page, '#rp-play');
     check(await page.waitForFunction((t) => window.deckhandStation.lastDrawn.t > t + 0.5, { timeout: T, polling: 50 }, back).then(() => true, () => false),
       'replay plays on from the seek', `drawn ${(await drawnT()).toFixed(3)} s`);
-    await page.select('#rp-rate', '4');
-    await waitFor(page, () => window.deckhandStation.state.frame.replay.rate === 4, null, T, 'replay rate 4 shown');
     await click(page, '#rp-pause');
     await waitFor(page, () => window.deckhandStation.state.frame.replay.paused, null, T, 'replay pauses');
+    await page.select('#rp-rate', '4');
+    await waitFor(page, () => window.deckhandStation.state.frame.replay.rate === 4, null, T, 'replay rate 4 shown');
     // Mark in the replay, export the window 1 s around it.
-    await seekTo(back);
+    check(await seekTo(back), 'replay seeks back again while paused', `drawn ${(await drawnT()).toFixed(3)} s`);
     await click(page, '#mark');
     await waitFor(page, () => window.deckhandStation.state.win.marks.length === 1, null, T, 'replay mark kept for the window');
     await page.$eval('#win-around', (e) => { e.value = '1'; });
@@ -210,10 +234,9 @@ try {
     await waitFor(page, () => window.deckhandStation.state.frame.replay === null, null, T, 'back to the live view');
   }
 
-  // 8. a station that requires its token: watching works, commands without it are refused
-  const p2 = await browser.newPage();
-  p2.on('pageerror', (e) => consoleErrors.push('page error (token page): ' + e.message));
-  await p2.goto(`http://127.0.0.1:${args['token-port']}/`, { waitUntil: 'domcontentloaded', timeout: 60000 });
+  // 8. the station requires its token: a page without it may watch, its commands are refused
+  const p2 = await openPage(base,
+    (p) => p.on('pageerror', (e) => consoleErrors.push('page error (token page): ' + e.message)));
   await waitFor(p2, () => window.deckhandStation.state.hello && window.deckhandStation.drawnFrames > 2, null, T, 'token station shows the state');
   await click(p2, '#start');
   const refused = await waitFor(p2, () => [...document.querySelectorAll('#log li.error')].some((li) => li.textContent.includes('command refused') && li.textContent.includes('token')), null, T, 'command without the token refused');

@@ -1,10 +1,11 @@
 // export_window(): the part of a recording between two log times to the measurement CSV +
 // sidecar (docs/measurement_format.md) that `deckhand compare` reads. The messages of the
 // window are copied unchanged (bytes, times, channel metadata with the scenario) into a
-// temporary MCAP beside the output (plus the RsdCommands of the second before it, so that the
-// command in force at the first row is known), then record_export::export_measurement -- the
-// code of `deckhand mcap export` -- writes the pair; the measurement's time starts at 0 at the
-// window's first state.
+// temporary MCAP beside the output (plus the RsdCommands and TireForces of the second before
+// it, so that the command in force at the first row is known), then
+// record_export::export_measurement -- the code of `deckhand mcap export` -- writes the pair;
+// the measurement's time starts at 0 at the window's first state whose tire answer was
+// recorded (the export drops rows without one, and a measurement must start at 0).
 #pragma once
 
 #include <cstdint>
