@@ -8,7 +8,7 @@ deckhand_add_test(station_browser_test
   SOURCES station_browser_test.cpp
   DEPS deckhand::launch
   LABELS station
-  TIMEOUT 330
+  TIMEOUT 450
   SERIAL
 )
 target_include_directories(station_browser_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/sim_core/node)

@@ -106,7 +106,7 @@ TEST_F(StationBrowser, TraineeAndInstructorDriveTheSimulationFromChromium) {
                          path("node.log"),
                          "stdout"};
   const pid_t node = set_.start(js);
-  const launch::ProcessExit e = finish(node, std::chrono::seconds(220));  // ~50 s idle, 2 min at load 30
+  const launch::ProcessExit e = finish(node, std::chrono::seconds(320));  // ~1 min idle, 2.5 min at load 30, > 220 s at load 48
   const std::string out = read_file(path("node.log"));
   std::cout << out;
   EXPECT_TRUE(e.ok()) << "browser test failed:\n" << out << "\nstation log:\n" << log_of("station", 3);
