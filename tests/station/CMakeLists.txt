@@ -12,7 +12,7 @@ deckhand_add_test(station_web_server_test
 )
 # The real-browser test (chromium + puppeteer-core; skipped with a message without them). A
 # clean-clone CI run once failed it (a display thread catching up on missed ticks drew 114
-# frames/s; a 3 s wait too short at load 10+): fixed, every wait is on a condition with 30 s.
+# frames/s; a 3 s wait too short at load 10+): fixed, every wait is on a condition with 60 s.
 # -DDECKHAND_BROWSER_TEST=OFF leaves it out.
 option(DECKHAND_BROWSER_TEST "Station real-browser test (chromium + puppeteer-core) in the suite" ON)
 if(DECKHAND_BROWSER_TEST)

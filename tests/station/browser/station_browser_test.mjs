@@ -13,7 +13,7 @@ const withToken = `${base}?token=${args.token}`;
 // Every wait is on a condition, with a generous timeout: the suite runs on a 2-core machine at
 // a load of 10+ where chromium, the station and sim_core may each stall for seconds. A passing
 // run never waits for a timeout.
-const T = 30000;
+const T = 60000;
 const kCreepMax_mps = 0.003;  // the held carriage's brake creep under a probe load up to 30 kN
 let failed = 0;
 const tStart = Date.now();
@@ -162,6 +162,13 @@ try {
   const wetOk = await waitFor(page, () => window.deckhandStation.state.frame.vs.wheels.every((w) => Math.abs(w.mu - 0.3) < 1e-9), null, T, 'wet deck reaches the simulation');
   if (wetOk) check(true, 'wet deck changes the deck mu sim_core reports', `mu ${dry.map((m) => m.toFixed(2))} -> 0.30`);
   await waitFor(page, () => document.querySelector('#mu').textContent === '0.30', null, T, 'wet deck drawn');
+  // The tail-wheel lock lever reaches sim_core (its pin then engages near castor centre: tested
+  // in sim_core's lockstep test), and off again.
+  await click(page, '#taillock');
+  const lockSent = await waitFor(page, () => [...document.querySelectorAll('#log li')].some((li) => li.textContent.includes('ok: sim set tail_wheel_lock 1')), null, T, 'tail-wheel lock lever sent');
+  if (lockSent) check(true, 'tail-wheel lock lever reaches sim_core (SimControl tail_wheel_lock 1)');
+  await click(page, '#taillock');
+  await waitFor(page, () => [...document.querySelectorAll('#log li')].some((li) => li.textContent.includes('ok: sim set tail_wheel_lock 0')), null, T, 'tail-wheel lock released');
   await page.screenshot({ path: path.join(args.artefacts, 'wet_deck.png') });
 
   // 6. mark and end the run: the score is shown and saved
