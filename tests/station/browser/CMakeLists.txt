@@ -8,12 +8,13 @@ deckhand_add_test(station_browser_test
   SOURCES station_browser_test.cpp
   DEPS deckhand::launch
   LABELS station
-  TIMEOUT 240
+  TIMEOUT 450
   SERIAL
 )
 target_include_directories(station_browser_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/sim_core/node)
 target_compile_definitions(station_browser_test PRIVATE
   DECKHAND_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
   STATION_JS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-  STATION_ARTEFACTS_DIR="${CMAKE_CURRENT_BINARY_DIR}/artefacts")
-add_dependencies(station_browser_test station sim_core tire_service)
+  STATION_ARTEFACTS_DIR="${CMAKE_CURRENT_BINARY_DIR}/artefacts"
+  DECKHAND_CLI="$<TARGET_FILE:deckhand>")
+add_dependencies(station_browser_test station sim_core tire_service deckhand)
