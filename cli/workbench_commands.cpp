@@ -31,9 +31,10 @@ namespace {
 
 namespace wb = deckhand::workbench;
 
-constexpr int kAddIterationFactor = 3;  // --add fits one candidate: 3x diagnose's iterations
-// then a polish with a finer finite-difference step (fraction of the bound range): a
-// sliding deck makes the probe force sensitive to mu at the 1e-3 level.
+// --add: a fit with diagnose's iterations, then a refinement from there with 3x as many and
+// a finer finite-difference step (fraction of the bound range): a sliding deck makes the
+// probe force sensitive to mu at the 1e-3 level (wb::add_effect).
+constexpr int kAddIterationFactor = 3;
 constexpr double kAddStepFraction = 1e-4;
 constexpr int kMaxThreads = 1024;
 constexpr int kMaxIterations = 10000;
@@ -175,6 +176,16 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// "12 simulations, 3.4 s CPU in them (0.28 s each, 1520 CVODE steps each)".
+std::string run_cost(const wb::SimRunner& runner) {
+  const wb::RunStatistics s = runner.statistics();
+  std::string out = std::to_string(s.simulations) + " simulations";
+  if (s.simulations == 0) return out;
+  const double n = static_cast<double>(s.simulations);
+  return out + ", " + fmt(s.cpu_s, 3) + " s CPU in them (" + fmt(s.cpu_s / n, 2) + " s each, " +
+         fmt(static_cast<double>(s.steps) / n, 4) + " CVODE steps each)";
+}
+
 // ---------------------------------------------------------------- compare
 struct CompareArgs {
   std::string measurement;
@@ -217,18 +228,14 @@ void run_compare(const CompareArgs& a) {
   wb::ModelSetup setup = mf.setup;
   const std::vector<wb::Measurement> ms = {m};
   for (const auto& name : a.add) {
-    progress(a.model, "adding " + name + ": fitting its parameters to the measurement (" + fmt(seconds_since(t0), 3) +
-                          " s so far)");
-    // One candidate: affordable to fit to convergence (diagnose screens with few iterations).
-    wb::DiagnoseOptions fit_opt = diagnose_options(a.model);
-    fit_opt.max_iterations = kAddIterationFactor * a.model.max_iterations;
-    wb::AddedEffect ad = wb::fit_and_add(runner, ms, setup, name, fit_opt);
-    // Then polish from there with the finer step.
-    fit_opt.step_fraction = kAddStepFraction;
-    fit_opt.polish_1d = true;
-    progress(a.model, "  " + describe_added(ad) + " after the first fit; polishing with a finer step (" +
-                          fmt(seconds_since(t0), 3) + " s so far)");
-    ad = wb::refine_added(runner, ms, setup, {ad}, fit_opt).front();
+    wb::AddOptions add_opt;
+    add_opt.fit = diagnose_options(a.model);
+    add_opt.iteration_factor = kAddIterationFactor;
+    add_opt.polish_step_fraction = kAddStepFraction;
+    add_opt.progress = [&](const std::string& msg) {
+      progress(a.model, msg + " (" + fmt(seconds_since(t0), 3) + " s so far, " + run_cost(runner) + ")");
+    };
+    wb::AddedEffect ad = wb::add_effect(runner, ms, setup, name, add_opt);
     setup = ad.setup;
     wb::CompareResult after = wb::compare(m, runner.run(m, setup));
     require_trustworthy(after, "compare: the comparison with " + ad.candidate + " added");
@@ -296,8 +303,7 @@ void run_compare(const CompareArgs& a) {
   if (!a.json.empty()) std::cout << "\nwrote " << a.json << "\n";
   if (!a.save_model.empty()) std::cout << "wrote " << a.save_model << "\n";
   if (!a.report.empty()) std::cout << "report: " << a.report << "\n";
-  progress(a.model, "done in " + fmt(seconds_since(t0), 3) + " s (" + std::to_string(runner.simulations()) +
-                        " simulations)");
+  progress(a.model, "done in " + fmt(seconds_since(t0), 3) + " s (" + run_cost(runner) + ")");
 }
 
 // ---------------------------------------------------------------- diagnose
@@ -331,7 +337,13 @@ void run_diagnose(const DiagnoseArgs& a) {
   }
   wb::restrict_candidates(study.problem, a.candidates);
   if (study.problem.candidates.empty()) throw std::invalid_argument("diagnose: no candidate left (--candidates)");
-  const wb::DiagnoseOptions opt = diagnose_options(a.model);
+  wb::DiagnoseOptions opt = diagnose_options(a.model);
+  opt.on_candidate_done = [&](std::size_t done, std::size_t total, const wb::CandidateResult& c) {
+    const double rss0 = study.r0.squaredNorm();
+    progress(a.model, "fitted " + std::to_string(done) + " of " + std::to_string(total) + ": " + c.name +
+                          " (explains " + fmt(rss0 > 0.0 ? 100.0 * (1.0 - c.rss / rss0) : 0.0, 3) + " % of the error; " +
+                          fmt(seconds_since(t0), 3) + " s so far, " + run_cost(runner) + ")");
+  };
   progress(a.model, "screening " + std::to_string(study.problem.candidates.size()) + " candidates on " +
                         std::to_string(opt.threads) + " thread(s); each fit runs the simulation several times");
   const wb::DiagnoseResult d = wb::diagnose(study.problem, opt);
@@ -419,8 +431,7 @@ void run_diagnose(const DiagnoseArgs& a) {
   outputs.commit();
   if (!a.json.empty()) std::cout << "wrote " << a.json << "\n";
   if (!a.report.empty()) std::cout << "report: " << a.report << "\n";
-  progress(a.model, "done in " + fmt(seconds_since(t0), 3) + " s (" + std::to_string(runner.simulations()) +
-                        " simulations)");
+  progress(a.model, "done in " + fmt(seconds_since(t0), 3) + " s (" + run_cost(runner) + ")");
 }
 
 // ---------------------------------------------------------------- synth

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <thread>
@@ -22,16 +23,16 @@ class Evaluator {
  public:
   Evaluator(const Candidate& c, Eigen::Index n) : c_(c), n_(n) {}
   bool operator()(const std::vector<double>& p, Eigen::VectorXd& r) const {
-    ++count_;
+    count_.fetch_add(1, std::memory_order_relaxed);
     if (!c_.residuals(p, r)) return false;
     return r.size() == n_ && r.allFinite();
   }
-  int count() const { return count_; }
+  int count() const { return count_.load(); }
 
  private:
   const Candidate& c_;
   Eigen::Index n_;
-  mutable int count_ = 0;
+  mutable std::atomic<int> count_{0};
 };
 
 // Forward-difference step of parameter j at p, pointing away from the nearer bound.
@@ -40,27 +41,41 @@ double fd_step(const ParameterSpec& s, double p, double fraction) {
   return (p + h <= s.upper) ? h : -h;
 }
 
-// J = dr/dp at p by forward differences, reusing r(p). False if an evaluation fails.
+// J = dr/dp at p by forward differences, reusing r(p). False if an evaluation fails. The
+// columns are independent runs: with threads > 1 they are evaluated in parallel (the
+// residual function is thread-safe, diagnose's contract for threads > 1).
 bool jacobian(const Evaluator& f, const std::vector<ParameterSpec>& spec, const std::vector<double>& p,
-              const Eigen::VectorXd& r_p, double fraction, Eigen::MatrixXd& J) {
+              const Eigen::VectorXd& r_p, double fraction, Eigen::MatrixXd& J, int threads = 1) {
   J.resize(r_p.size(), static_cast<Eigen::Index>(p.size()));
-  Eigen::VectorXd r_h;
-  for (std::size_t j = 0; j < p.size(); ++j) {
-    std::vector<double> q = p;
-    const double h = fd_step(spec[j], p[j], fraction);
-    q[j] += h;
-    if (!f(q, r_h)) return false;
-    J.col(static_cast<Eigen::Index>(j)) = (r_h - r_p) / h;
-  }
-  return true;
+  std::atomic<bool> ok{true};
+  std::atomic<std::size_t> next{0};
+  const auto work = [&] {
+    Eigen::VectorXd r_h;
+    for (std::size_t j = next++; j < p.size() && ok; j = next++) {
+      std::vector<double> q = p;
+      const double h = fd_step(spec[j], p[j], fraction);
+      q[j] += h;
+      if (!f(q, r_h)) {
+        ok = false;
+        return;
+      }
+      J.col(static_cast<Eigen::Index>(j)) = (r_h - r_p) / h;
+    }
+  };
+  const int n_threads = std::max(1, std::min<int>(threads, static_cast<int>(p.size())));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < n_threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  return ok;
 }
 
 // Ceres cost with our own bounded forward differences (steps scaled by the bound range:
 // simulation outputs carry integrator noise, so a relative 1e-6 step would be useless).
 class SimulationCost final : public ceres::CostFunction {
  public:
-  SimulationCost(const Evaluator& f, const std::vector<ParameterSpec>& spec, double fraction, int n)
-      : f_(f), spec_(spec), fraction_(fraction) {
+  SimulationCost(const Evaluator& f, const std::vector<ParameterSpec>& spec, double fraction, int n, int threads)
+      : f_(f), spec_(spec), fraction_(fraction), threads_(threads) {
     set_num_residuals(n);
     mutable_parameter_block_sizes()->push_back(static_cast<int>(spec.size()));
   }
@@ -71,7 +86,7 @@ class SimulationCost final : public ceres::CostFunction {
     Eigen::Map<Eigen::VectorXd>(residuals, r.size()) = r;
     if (jacobians != nullptr && jacobians[0] != nullptr) {
       Eigen::MatrixXd J;
-      if (!jacobian(f_, spec_, p, r, fraction_, J)) return false;
+      if (!jacobian(f_, spec_, p, r, fraction_, J, threads_)) return false;
       // Ceres wants row-major n x k.
       Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
           jacobians[0], J.rows(), J.cols()) = J;
@@ -83,6 +98,7 @@ class SimulationCost final : public ceres::CostFunction {
   const Evaluator& f_;
   const std::vector<ParameterSpec>& spec_;
   double fraction_;
+  int threads_;
 };
 
 // One-parameter polish without derivatives: bracket the minimum about p (steps doubling from
@@ -148,7 +164,9 @@ struct Screened {
   Eigen::VectorXd residual;  // at the fitted parameters
 };
 
-Screened screen(const Candidate& c, const Eigen::VectorXd& r0, const DiagnoseOptions& opt) {
+// jac_threads: threads for the finite-difference columns (the threads the candidate
+// screening leaves idle: all of them when one candidate is fitted).
+Screened screen(const Candidate& c, const Eigen::VectorXd& r0, const DiagnoseOptions& opt, int jac_threads) {
   Screened out;
   CandidateResult& res = out.result;
   res.name = c.name;
@@ -165,7 +183,7 @@ Screened screen(const Candidate& c, const Eigen::VectorXd& r0, const DiagnoseOpt
   out.residual = r0;
   Eigen::VectorXd r_start;
   Eigen::MatrixXd J;
-  if (!f(p0, r_start) || !jacobian(f, c.parameters, p0, r_start, opt.step_fraction, J)) {
+  if (!f(p0, r_start) || !jacobian(f, c.parameters, p0, r_start, opt.step_fraction, J, jac_threads)) {
     res.fit_message = "model failed at the start parameters";
     res.evaluations = f.count();
     return out;
@@ -197,7 +215,7 @@ Screened screen(const Candidate& c, const Eigen::VectorXd& r0, const DiagnoseOpt
   popt.cost_function_ownership = ceres::TAKE_OWNERSHIP;
   ceres::Problem problem(popt);
   std::vector<double> x = p;
-  problem.AddResidualBlock(new SimulationCost(f, c.parameters, opt.step_fraction, static_cast<int>(n)),
+  problem.AddResidualBlock(new SimulationCost(f, c.parameters, opt.step_fraction, static_cast<int>(n), jac_threads),
                            nullptr, x.data());
   for (std::size_t j = 0; j < x.size(); ++j) {
     problem.SetParameterLowerBound(x.data(), static_cast<int>(j), c.parameters[j].lower);
@@ -309,9 +327,18 @@ DiagnoseResult diagnose(const DiagnoseProblem& problem, const DiagnoseOptions& o
   std::vector<Screened> screened(m);
   {
     const int threads = std::max(1, std::min<int>(opt.threads, static_cast<int>(m)));
+    const int jac_threads = std::max(1, opt.threads / threads);
     std::atomic<std::size_t> next{0};
+    std::mutex report_mutex;
+    std::size_t done = 0;
     const auto work = [&] {
-      for (std::size_t i = next++; i < m; i = next++) screened[i] = screen(problem.candidates[i], r0, opt);
+      for (std::size_t i = next++; i < m; i = next++) {
+        screened[i] = screen(problem.candidates[i], r0, opt, jac_threads);
+        if (opt.on_candidate_done) {
+          std::lock_guard<std::mutex> lock(report_mutex);
+          opt.on_candidate_done(++done, m, screened[i].result);
+        }
+      }
     };
     std::vector<std::thread> pool;
     for (int t = 1; t < threads; ++t) pool.emplace_back(work);

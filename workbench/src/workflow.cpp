@@ -25,6 +25,27 @@ void restrict_candidates(DiagnoseProblem& problem, const std::vector<std::string
   problem.candidates = std::move(keep);
 }
 
+AddedEffect add_effect(const ModelRunner& runner, const std::vector<Measurement>& measurements, const ModelSetup& base,
+                       const std::string& candidate, const AddOptions& options) {
+  const auto say = [&](const std::string& msg) {
+    if (options.progress) options.progress(msg);
+  };
+  DiagnoseOptions fit = options.fit;
+  say("adding " + candidate + ": fitting its parameters to the measurement (" + std::to_string(fit.max_iterations) +
+      " iterations, as diagnose screens)");
+  AddedEffect a = fit_and_add(runner, measurements, base, candidate, fit);
+  std::string values;
+  for (std::size_t j = 0; j < a.parameters.size(); ++j) {
+    values += (j ? ", " : "") + a.parameters[j].name + " = " + std::to_string(a.fitted[j]);
+  }
+  fit.max_iterations = options.iteration_factor * options.fit.max_iterations;
+  say("  " + a.candidate + " (" + values + ") after the first fit; refining from there with a finer step (" +
+      std::to_string(fit.max_iterations) + " iterations)");
+  fit.step_fraction = options.polish_step_fraction;
+  fit.polish_1d = true;
+  return refine_added(runner, measurements, base, {a}, fit).front();
+}
+
 namespace {
 
 AddedEffect fit_one(const ModelRunner& runner, const std::vector<Measurement>& measurements, const ModelSetup& base,

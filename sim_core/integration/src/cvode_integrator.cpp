@@ -110,6 +110,7 @@ IntegrationResult integrate(const HelicopterModel& model, std::vector<double> x0
   CVodeSetMaxNumSteps(cv.mem, settings.max_steps_per_output);
   CVodeSetInitStep(cv.mem, kInitialStep_s);
   if (settings.max_step_s > 0.0) CVodeSetMaxStep(cv.mem, settings.max_step_s);
+  if (settings.jacobian_max_steps > 0) CVodeSetJacEvalFrequency(cv.mem, settings.jacobian_max_steps);
 
   // Check the initial state.
   {

@@ -1,5 +1,7 @@
 #include "deckhand/workbench/sim_runner.hpp"
 
+#include <time.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -89,6 +91,13 @@ std::string fingerprint(const Measurement& m) {
   os.precision(17);
   os << &m << '|' << m.csv_path << '|' << m.time_s.size() << '|' << s;
   return os.str();
+}
+
+// CPU time of the calling thread, s.
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 std::string setup_key(const ModelSetup& s) {
@@ -188,7 +197,12 @@ SimRunner::~SimRunner() = default;
 
 std::size_t SimRunner::simulations() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return simulations_;
+  return stats_.simulations;
+}
+
+RunStatistics SimRunner::statistics() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return stats_;
 }
 
 const SimRunner::Vehicle& SimRunner::vehicle_for(const Measurement& m) const {
@@ -266,7 +280,10 @@ sim_core::OutputTable SimRunner::physical_run(const Measurement& m, const ModelS
   const std::string key = fingerprint(m) + '#' + setup_key(physical);
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (auto it = cache_.find(key); it != cache_.end()) return it->second;
+    if (auto it = cache_.find(key); it != cache_.end()) {
+      ++stats_.cache_hits;
+      return it->second;
+    }
   }
   const Vehicle& v = vehicle_for(m);
   sim_core::Scenario sc = scenario_for(m, physical.deck_mu);
@@ -280,13 +297,30 @@ sim_core::OutputTable SimRunner::physical_run(const Measurement& m, const ModelS
   sim_core::TireSet tires;
   tires.steady = wheels.steady_models();
   tires.transient = wheels.transient_models();
+  const double cpu0 = thread_cpu_s();
   sim_core::RunResult r = sim_core::run_with_tires(sc, p, tires, opt);
+  const double cpu = thread_cpu_s() - cpu0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    RunStatistics& st = stats_;
+    const sim_core::IntegratorStats& is = r.integration.stats;
+    st.cpu_s += cpu;
+    st.max_cpu_s = std::max(st.max_cpu_s, cpu);
+    st.simulated_s += r.integration.t_end_s;
+    st.steps += is.steps;
+    st.rhs_evals += is.rhs_evals;
+    st.jac_evals += is.jac_evals;
+    st.err_test_fails += is.err_test_fails;
+    st.nonlin_iters += is.nonlin_iters;
+    st.nonlin_conv_fails += is.nonlin_conv_fails;
+    st.reinits += is.reinits;
+  }
   if (!r.integration.ok) {
     throw std::runtime_error("SimRunner: simulation of " + sc.name + " stopped at t = " +
                              std::to_string(r.integration.t_end_s) + " s: " + r.integration.diagnostic);
   }
   std::lock_guard<std::mutex> lock(mutex_);
-  ++simulations_;
+  ++stats_.simulations;
   if (options_.cache_entries > 0) {
     if (cache_.size() >= options_.cache_entries && !cache_order_.empty()) {
       cache_.erase(cache_order_.front());

@@ -52,6 +52,7 @@
 
 #include <Eigen/Dense>
 
+#include <cstddef>
 #include <functional>
 #include <optional>
 #include <string>
@@ -98,6 +99,8 @@ struct DiagnoseProblem {
 // With fewer, a "nothing is missing" says nothing (two samples are always "within noise").
 constexpr std::size_t kMinDiagnoseResiduals = 30;
 
+struct CandidateResult;
+
 struct DiagnoseOptions {
   std::size_t min_residuals = kMinDiagnoseResiduals;  // diagnose() refuses fewer
   int max_iterations = 6;              // Ceres iterations per candidate (each costs k+1 runs)
@@ -105,7 +108,9 @@ struct DiagnoseOptions {
   double significance = 0.05;          // family-wise alpha of the Holm-corrected LR tests
   double noise_significance = 0.05;    // "within noise" unless the chi-square tail is below this
   double confounded_cosine = 0.9;      // |cos| of signatures above this = confounded
-  int threads = 1;                     // candidates screened in parallel (functions must be thread-safe)
+  // Candidates screened in parallel (functions must be thread-safe); with fewer candidates
+  // than threads, the finite-difference columns of each fit run in parallel too.
+  int threads = 1;
   bool effective_samples = true;       // n_eff from the residual autocorrelation (false: n)
   double signature_fraction = 0.7;     // local candidates must explain this much of their channel's excess
   double separable_delta_bic = 6.0;    // runner-up within this dBIC of the verdict: not separable
@@ -114,6 +119,9 @@ struct DiagnoseOptions {
   // effect), where the cost may have a kink at the optimum (deck friction on a sliding deck).
   bool polish_1d = false;
   int polish_evaluations = 24;
+  // Called after each candidate's fit (from the screening thread, one call at a time) with
+  // how many are done of how many: for a progress line showing what is being fitted.
+  std::function<void(std::size_t done, std::size_t total, const CandidateResult&)> on_candidate_done;
 };
 
 struct ConfoundedPair {

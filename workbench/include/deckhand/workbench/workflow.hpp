@@ -5,6 +5,7 @@
 // weighted bounded Levenberg-Marquardt) on a problem with that one candidate.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,22 @@ AddedEffect fit_and_add(const ModelRunner& runner, const std::vector<Measurement
 std::vector<AddedEffect> refine_added(const ModelRunner& runner, const std::vector<Measurement>& measurements,
                                       const ModelSetup& base, std::vector<AddedEffect> added,
                                       const DiagnoseOptions& options = {}, const ParameterCandidateOptions& params = {});
+
+// What `deckhand compare --add` does with one candidate: a fit on top of `base` with
+// fit.max_iterations (what diagnose's screening does), then a refinement warm-started from
+// there with iteration_factor x fit.max_iterations (one candidate: affordable to fit to
+// convergence) and the finer finite-difference step polish_step_fraction (a sliding deck
+// makes the probe force feel mu at the 1e-3 level) and, for one parameter, the 1-D polish:
+// the path the hidden-effect tests check (screen, then refine_added). With fit.threads > 1
+// the finite-difference columns run in parallel.
+struct AddOptions {
+  DiagnoseOptions fit;
+  int iteration_factor = 3;
+  double polish_step_fraction = 1e-4;
+  std::function<void(const std::string&)> progress;  // one line per stage (may be empty)
+};
+AddedEffect add_effect(const ModelRunner& runner, const std::vector<Measurement>& measurements, const ModelSetup& base,
+                       const std::string& candidate, const AddOptions& options = {});
 
 // base + every addition at its fitted values.
 ModelSetup setup_with_all(const ModelSetup& base, const std::vector<AddedEffect>& added);

@@ -36,10 +36,19 @@
 
 namespace deckhand::workbench {
 
+// CVODE settings of the workbench's runs: the project's tolerances, and Jacobians kept for
+// up to 250 steps (CVODE re-evaluates one on any Newton failure): the fits run one file
+// hundreds of times, and the difference-quotient Jacobian was ~45 % of the right-hand sides.
+inline sim_core::IntegratorSettings workbench_integrator() {
+  sim_core::IntegratorSettings s;
+  s.jacobian_max_steps = 250;
+  return s;
+}
+
 struct SimRunnerOptions {
   std::optional<std::string> tire_model;      // both axles; default: "mf"
   bool transient = true;                      // transient tires (the project default)
-  sim_core::IntegratorSettings integrator;    // CVODE tolerances
+  sim_core::IntegratorSettings integrator = workbench_integrator();  // CVODE settings
   // Model output rate before the linear resampling. The probe force jumps where the claw
   // velocity does; a fine grid keeps the resampling error at those jumps small (and
   // equal to the synthetic truth's, which is sampled from the same grid).
@@ -60,6 +69,24 @@ struct InputSmoothing {
   double residual_rms = 0.0;   // RMS of raw - smoothed
 };
 
+// What the physical runs of a SimRunner cost so far (for progress lines and benchmarks):
+// CPU time is the integrating thread's (CLOCK_THREAD_CPUTIME_ID), so it does not depend on
+// the load of a shared machine; the CVODE counters are summed over the runs.
+struct RunStatistics {
+  std::size_t simulations = 0;       // physical runs (cache misses)
+  std::size_t cache_hits = 0;        // runs answered from the cache
+  double cpu_s = 0.0;                // CPU time in the physical runs
+  double max_cpu_s = 0.0;            // the most expensive single run
+  double simulated_s = 0.0;          // model time integrated
+  long steps = 0;
+  long rhs_evals = 0;                // including the difference-quotient Jacobian's
+  long jac_evals = 0;
+  long err_test_fails = 0;
+  long nonlin_iters = 0;
+  long nonlin_conv_fails = 0;
+  long reinits = 0;                  // restarts at input breakpoints
+};
+
 class SimRunner final : public ModelRunner {
  public:
   explicit SimRunner(SimRunnerOptions options = {});
@@ -74,6 +101,7 @@ class SimRunner final : public ModelRunner {
   sim_core::Scenario scenario_for(const Measurement& m, const std::optional<double>& deck_mu) const;
 
   std::size_t simulations() const;            // physical runs done so far (cache misses)
+  RunStatistics statistics() const;           // their cost so far
 
   // The inputs of `m` that are smoothed before they drive the model (empty if none or if
   // options.smooth_noisy_inputs is off).
@@ -93,7 +121,7 @@ class SimRunner final : public ModelRunner {
   mutable std::map<std::string, sim_core::OutputTable> cache_;
   mutable std::map<std::string, std::shared_ptr<const Smoothed>> smoothed_;   // by measurement + column
   mutable std::vector<std::string> cache_order_;
-  mutable std::size_t simulations_ = 0;
+  mutable RunStatistics stats_;
 };
 
 // Splits `setup` into its physical part and its measurement effects (acts_on_channel).

@@ -26,6 +26,11 @@ struct IntegratorSettings {
   double atol = 1e-8;           // absolute tolerance, scaled per state by state_scale()
   double max_step_s = 0.0;      // 0: no limit
   long max_steps_per_output = 100000;
+  // Most steps between two difference-quotient Jacobians (CVodeSetJacEvalFrequency; 0:
+  // CVODE's default, 51). CVODE still re-evaluates a Jacobian whenever Newton fails to
+  // converge, so a larger value costs accuracy nothing and saves ~n right-hand sides per
+  // Jacobian skipped (used by the workbench's many runs of one file).
+  long jacobian_max_steps = 0;
 };
 
 struct IntegratorStats {
