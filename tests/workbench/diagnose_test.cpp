@@ -526,3 +526,41 @@ TEST(Diagnose, OneParameterPolishFindsAMinimumWithAKink) {
               lm.candidates.front().evaluations, r.candidates.front().fitted[0], r.candidates.front().evaluations);
   EXPECT_LE(r.candidates.front().evaluations - lm.candidates.front().evaluations, opt.polish_evaluations + 3);
 }
+
+TEST(Diagnose, OneCandidateFittedWithParallelColumnsMatchesTheSerialFitAndReportsProgress) {
+  // One candidate and two threads: the finite-difference columns run in parallel; each
+  // column is the same evaluation as in the serial fit, so the fit must be identical.
+  const auto t = times();
+  const auto y = measure(Truth{});
+  constexpr double kTrue[] = {40.0, -25.0, 60.0};
+  wb::Candidate three;
+  three.name = "three";
+  for (int j = 0; j < 3; ++j) three.parameters.push_back({"a" + std::to_string(j), "N", -100.0, 100.0, 0.0});
+  const auto shape = [](int j, double ti) { return std::sin(0.05 * (j + 1) * ti + j); };
+  three.residuals = [t, y, shape, kTrue](const std::vector<double>& p, Eigen::VectorXd& r) {
+    r = residual(Truth{}, y);
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      double add = 0.0;
+      for (int j = 0; j < 3; ++j) add += (p[static_cast<std::size_t>(j)] - kTrue[j]) * shape(j, t[i]);
+      r(static_cast<Eigen::Index>(i)) += add / kSigma;
+    }
+    return true;
+  };
+  wb::DiagnoseProblem p;
+  ASSERT_TRUE(three.residuals({0.0, 0.0, 0.0}, p.baseline_residual));
+  p.candidates = {three};
+  wb::DiagnoseOptions serial;
+  wb::DiagnoseOptions parallel;
+  parallel.threads = 2;
+  std::vector<std::string> reported;
+  parallel.on_candidate_done = [&](std::size_t done, std::size_t total, const wb::CandidateResult& c) {
+    reported.push_back(std::to_string(done) + "/" + std::to_string(total) + " " + c.name);
+  };
+  const auto a = wb::diagnose(p, serial);
+  const auto b = wb::diagnose(p, parallel);
+  ASSERT_EQ(b.candidates.size(), 1u);
+  EXPECT_EQ(a.candidates.front().fitted, b.candidates.front().fitted);
+  EXPECT_EQ(a.candidates.front().evaluations, b.candidates.front().evaluations);
+  for (int j = 0; j < 3; ++j) EXPECT_NEAR(b.candidates.front().fitted[static_cast<std::size_t>(j)], kTrue[j], 5.0);
+  EXPECT_EQ(reported, std::vector<std::string>{"1/1 three"});
+}
