@@ -31,14 +31,14 @@ AddedEffect add_effect(const ModelRunner& runner, const std::vector<Measurement>
     if (options.progress) options.progress(msg);
   };
   DiagnoseOptions fit = options.fit;
+  fit.max_iterations = options.iteration_factor * options.fit.max_iterations;
   say("adding " + candidate + ": fitting its parameters to the measurement (" + std::to_string(fit.max_iterations) +
-      " iterations, as diagnose screens)");
+      " iterations)");
   AddedEffect a = fit_and_add(runner, measurements, base, candidate, fit);
   std::string values;
   for (std::size_t j = 0; j < a.parameters.size(); ++j) {
     values += (j ? ", " : "") + a.parameters[j].name + " = " + std::to_string(a.fitted[j]);
   }
-  fit.max_iterations = options.iteration_factor * options.fit.max_iterations;
   say("  " + a.candidate + " (" + values + ") after the first fit; refining from there with a finer step (" +
       std::to_string(fit.max_iterations) + " iterations)");
   fit.step_fraction = options.polish_step_fraction;

@@ -37,12 +37,11 @@ std::vector<AddedEffect> refine_added(const ModelRunner& runner, const std::vect
                                       const DiagnoseOptions& options = {}, const ParameterCandidateOptions& params = {});
 
 // What `deckhand compare --add` does with one candidate: a fit on top of `base` with
-// fit.max_iterations (what diagnose's screening does), then a refinement warm-started from
-// there with iteration_factor x fit.max_iterations (one candidate: affordable to fit to
-// convergence) and the finer finite-difference step polish_step_fraction (a sliding deck
-// makes the probe force feel mu at the 1e-3 level) and, for one parameter, the 1-D polish:
-// the path the hidden-effect tests check (screen, then refine_added). With fit.threads > 1
-// the finite-difference columns run in parallel.
+// iteration_factor x fit.max_iterations (one candidate: affordable to fit to convergence),
+// then a refinement warm-started from there with as many iterations and the finer
+// finite-difference step polish_step_fraction (a sliding deck makes the probe force feel mu
+// at the 1e-3 level) and, for one parameter, the 1-D polish. With fit.threads > 1 the
+// finite-difference columns run in parallel.
 struct AddOptions {
   DiagnoseOptions fit;
   int iteration_factor = 3;
