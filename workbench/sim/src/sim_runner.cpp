@@ -13,7 +13,6 @@
 #include "deckhand/sim_core/effects/effect_set.hpp"
 #include "deckhand/sim_core/io/vehicle_file.hpp"
 #include "deckhand/tire_io/tire_loader.hpp"
-#include "deckhand/tire_model/wheel_models.hpp"
 #include "deckhand/workbench/angles.hpp"
 #include "deckhand/workbench/input_smoother.hpp"
 #include "deckhand/workbench/polyline.hpp"
@@ -292,13 +291,9 @@ sim_core::OutputTable SimRunner::physical_run(const Measurement& m, const ModelS
   opt.effect_parameters = physical.effect_parameters;
   opt.integrator = options_.integrator;
   const sim_core::PreparedRun p = sim_core::prepare_run(sc, opt, v.params, v.main_tire, v.tail_tire);
-  const auto wheels = tire_model::make_wheel_models(p.config.main_tire, p.config.tail_tire, p.tire_main,
-                                                    p.tire_tail, p.config.transient);
-  sim_core::TireSet tires;
-  tires.steady = wheels.steady_models();
-  tires.transient = wheels.transient_models();
+  const sim_core::TireModels tires = sim_core::build_tire_models(p);
   const double cpu0 = thread_cpu_s();
-  sim_core::RunResult r = sim_core::run_with_tires(sc, p, tires, opt);
+  sim_core::RunResult r = sim_core::run_with_tires(sc, p, tires.set, opt);
   const double cpu = thread_cpu_s() - cpu0;
   {
     std::lock_guard<std::mutex> lock(mutex_);
