@@ -26,8 +26,10 @@ PACKAGES=(
   iproute2 nftables
   # DDS Security: scripts/make-test-pki.sh makes the test CA, certificates and signed documents
   openssl
-  # fuzzing the input readers (scripts/fuzz.sh): clang with libFuzzer and the sanitizer runtimes
-  clang libclang-rt-14-dev
+  # fuzzing the input readers (scripts/fuzz.sh): clang with libFuzzer and the sanitizer runtimes,
+  # and clang's OpenMP (SUNDIALS' CMake package requires OpenMP_C; a fresh Debian 12 without it
+  # failed to configure the clang fuzz build)
+  clang libclang-rt-14-dev libomp-dev
   # the operator-training web station (station/): Boost.Beast (HTTP + WebSocket, header-only,
   # in libboost-dev with Boost.Asio) serves the page and streams state; Debian's chromium runs
   # the station's real-browser test headless (skipped where absent)
