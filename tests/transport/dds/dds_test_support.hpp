@@ -39,7 +39,12 @@ class DdsTest : public ::testing::Test {
   }
 
   // Registers `domain` for clean-up (options() does it for the domains it is given).
-  void use_domain(std::uint32_t domain) { domains_.insert(domain); }
+  // A run killed earlier (no TearDown) may have left orphan ports of this domain, and Fast DDS
+  // can crash reusing one (seen: SIGSEGV in ControllerKilledIsSeenThroughLiveliness), so they
+  // go before the test's first participant of the domain (ports in use are never touched).
+  void use_domain(std::uint32_t domain) {
+    if (domains_.insert(domain).second) remove_domain_shm_files(domain);
+  }
 
   ParticipantOptions options(std::uint32_t domain, const std::string& name = "test") {
     use_domain(domain);
