@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -85,13 +86,17 @@ std::vector<HiddenCase> cases() {
     c.effect_parameters = {{"castor_friction", "torque_Nm", 300.0}};
     v.push_back({"castor_friction on the lateral pivot", c, {"castor_friction"}});
   }
-  // No camber case for now. The mains are mirrored, so their camber thrusts are equal and
-  // opposite and cancel on the symmetric vehicle in straight and yawing moves: the former case on
-  // the diagonal move found camber only through the MF sign bug of a main rolling backward. On
-  // the rolling deck (case 6, 12 s) load transfer makes them differ and diagnose names camber,
-  // but in this suite's run no channel's baseline error reached 3 sigma (a CLI run of the same
-  // file on the physics branch alone showed 18 sigma on probe_fy): not yet understood, so the
-  // case is left out rather than weakened (docs/physics.md 7.3).
+  {
+    // The mains are mirrored, so their camber thrusts are equal and opposite and cancel on the
+    // symmetric vehicle in straight and yawing moves. On the rolling deck with the claw held, the
+    // load transfer makes them differ: the net side force swings the free castor (castor_deg
+    // ~5 sigma). Not case 6: its locked tail wheel slides at its friction limit from ~7.5 s and
+    // that stretch is not converged in the CVODE tolerance (docs/physics.md 7.3, point 9).
+    auto c = truth("ship_motion_hold", 12.0, 103);
+    c.effects = "+camber";
+    c.effect_parameters = {{"camber", "main_static_camber_deg", 2.6}};
+    v.push_back({"camber on the rolling deck (claw held)", c, {"camber"}});
+  }
   {
     auto c = truth("case2_diagonal", 12.0, 104);
     c.effects = "+ply_steer_conicity";
@@ -182,7 +187,10 @@ TEST(HiddenEffects, DiagnoseFindsTheHiddenEffectAndAddingItBringsTheErrorToTheNo
   add_opt.step_fraction = kAddStepFraction;
   add_opt.polish_1d = true;  // deck mu on a sliding deck: the cost has a kink at the optimum
   int hits = 0, total = 0;
+  // DECKHAND_HIDDEN_CASE=<text>: run only the cases whose name contains it (while working on one).
+  const char* only = std::getenv("DECKHAND_HIDDEN_CASE");
   for (const auto& hc : cases()) {
+    if (only != nullptr && hc.name.find(only) == std::string::npos) continue;
     SCOPED_TRACE(hc.name);
     const wb::Measurement m = wb::synthesize(hc.truth).measurement;
     const std::vector<wb::Measurement> ms = {m};
