@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -24,6 +25,7 @@
 #include "deckhand/workbench/report_pages.hpp"
 #include "deckhand/workbench/sim_runner.hpp"
 #include "deckhand/workbench/synth.hpp"
+#include "deckhand/workbench/tolerance_check.hpp"
 #include "deckhand/workbench/workflow.hpp"
 
 namespace deckhand::cli {
@@ -194,7 +196,45 @@ struct CompareArgs {
   std::string report;
   std::string json;
   std::string save_model;
+  bool no_tolerance_check = false;
 };
+
+// The baseline again at a tighter CVODE tolerance: where the model itself moves by more than
+// half a noise sigma, say so (docs/physics.md 7.3, point 9).
+wb::ToleranceCheck check_tolerance(const wb::ModelFile& mf, const wb::Measurement& m, const wb::CompareResult& base) {
+  wb::SimRunnerOptions tight = mf.runner;
+  tight.integrator.rtol = mf.runner.integrator.rtol / wb::kToleranceCheckFactor;
+  const wb::CompareResult b = wb::compare(m, wb::SimRunner(tight).run(m, mf.setup));
+  const wb::ToleranceCheck t = wb::tolerance_check(base, b);
+  const std::string tols = "rtol " + fmt(mf.runner.integrator.rtol, 2) + " and " + fmt(tight.integrator.rtol, 2);
+  if (t.windows.empty()) {
+    std::cout << "Tolerance check: the model at " << tols << " agrees within "
+              << fmt(t.worst_over_sigma, 2) << " sigma everywhere (largest on " << t.worst_column << ")\n\n";
+    return t;
+  }
+  std::cout << "Tolerance check: the model at " << tols
+            << " differs by more than half a noise sigma in these windows; there the comparison says more about "
+               "the integration (or a sensitive stretch of the dynamics) than about the physics:\n";
+  for (const auto& w : t.windows) {
+    std::cout << "  " << fmt(w.start_s, 4) << " - " << fmt(w.end_s, 4) << " s: " << w.worst_column << " moves by "
+              << fmt(w.worst_difference, 3) << " (" << fmt(w.worst_over_sigma, 3) << " sigma)\n";
+  }
+  std::cout << "\n";
+  return t;
+}
+
+nlohmann::json tolerance_json(const wb::ToleranceCheck& t) {
+  nlohmann::json j;
+  j["worst_column"] = t.worst_column;
+  j["worst_difference"] = t.worst_difference;
+  j["worst_over_sigma"] = t.worst_over_sigma;
+  j["windows"] = nlohmann::json::array();
+  for (const auto& w : t.windows) {
+    j["windows"].push_back({{"start_s", w.start_s}, {"end_s", w.end_s}, {"worst_column", w.worst_column},
+                            {"worst_difference", w.worst_difference}, {"worst_over_sigma", w.worst_over_sigma}});
+  }
+  return j;
+}
 
 std::string describe_added(const wb::AddedEffect& a) {
   std::string s = a.candidate + " (";
@@ -222,6 +262,11 @@ void run_compare(const CompareArgs& a) {
   for (std::size_t i = 0; i < base.effects.size(); ++i) std::cout << (i ? ", " : "") << base.effects[i];
   std::cout << "\n\n" << report::table_to_text(wb::metrics_table(base)) << "\n"
             << report::table_to_text(wb::windows_table(base)) << "\n";
+  std::optional<wb::ToleranceCheck> tolerance;
+  if (!a.no_tolerance_check) {
+    progress(a.model, "tolerance check: the model again at a " + fmt(wb::kToleranceCheckFactor, 3) + "x tighter rtol");
+    tolerance = check_tolerance(mf, m, base);
+  }
 
   std::vector<std::pair<std::string, wb::CompareResult>> steps = {{"baseline", base}};
   std::vector<wb::AddedEffect> added;
@@ -270,6 +315,7 @@ void run_compare(const CompareArgs& a) {
     for (const auto& c : base.channels) cm.push_back(c.metrics);
     nlohmann::json doc = wb::compare_to_json(cm, base.windows, base.effects);
     doc["measurement"] = a.measurement;
+    if (tolerance) doc["tolerance_check"] = tolerance_json(*tolerance);
     nlohmann::json js = nlohmann::json::array();
     for (std::size_t i = 1; i < steps.size(); ++i) {
       std::vector<wb::ChannelMetrics> ci;
@@ -512,7 +558,9 @@ void add_workbench_commands(CLI::App& app) {
         "Prints per-channel metrics (RMS, NRMSE, fit %, max error, bias, Theil shares) and the time windows\n"
         "where the model fails most, labelled with the manoeuvre phase. --add <candidate> fits the candidate's\n"
         "parameters to the measurement, adds it and shows the error before and after; several --add give a\n"
-        "waterfall. Candidates are named as diagnose names them: turn_slip, deck_mu, sensor_bias(probe_fy_N).");
+        "waterfall. Candidates are named as diagnose names them: turn_slip, deck_mu, sensor_bias(probe_fy_N).\n"
+        "The baseline is run once more at a 100x tighter CVODE rtol: windows where the model itself moves by\n"
+        "more than half a noise sigma are listed (a fit there is not reproducible).");
     cmd->add_option("measurement", a->measurement, "Measurement CSV (the YAML sidecar next to it)")
         ->required()
         ->check(CLI::ExistingFile);
@@ -521,6 +569,8 @@ void add_workbench_commands(CLI::App& app) {
     cmd->add_option("--report", a->report, "Self-contained HTML report with SVG plots");
     cmd->add_option("--json", a->json, "Per-channel metrics as JSON (and per --add step)");
     cmd->add_option("--save-model", a->save_model, "Write the model (with the added effects) as a config file");
+    cmd->add_flag("--no-tolerance-check", a->no_tolerance_check,
+                  "Skip the second baseline run at a 100x tighter CVODE rtol (where the model is not converged)");
     cmd->callback([a] { run_compare(*a); });
   }
   {

@@ -15,6 +15,7 @@ deckhand_add_library(workbench
     src/diagnose.cpp
     src/json_output.cpp
     src/compare.cpp
+    src/tolerance_check.cpp
     src/study.cpp
     src/workflow.cpp
   PUBLIC_DEPS deckhand::config Eigen3::Eigen nlohmann_json::nlohmann_json

@@ -6,6 +6,7 @@ deckhand_add_test(workbench_test
     phases_test.cpp
     diagnose_test.cpp
     compare_test.cpp
+    tolerance_check_test.cpp
     study_test.cpp
     input_smoother_test.cpp
   DEPS deckhand::workbench deckhand::config
@@ -20,7 +21,7 @@ deckhand_add_test(workbench_report_test
 
 # The simulator adapters (SimRunner, synth, model files): short runs of case1.
 deckhand_add_test(workbench_sim_test
-  SOURCES sim_runner_test.cpp sensor_effects_test.cpp
+  SOURCES sim_runner_test.cpp sensor_effects_test.cpp tolerance_check_sim_test.cpp
   DEPS deckhand::workbench_sim
   LABELS workbench
 )
