@@ -31,6 +31,6 @@ deckhand_add_benchmark(reader_bench SOURCES reader_bench.cpp
   DEPS deckhand::workbench deckhand::tire_fit deckhand::tire_io)
 # Recorder CPU per 1000 messages, highest loss-free rate, replay timing error (a CLI: starts
 # `deckhand record` / `deckhand replay` itself; not in ctest).
-deckhand_add_executable(record_bench SOURCES record_bench.cpp DEPS deckhand::dds deckhand::launch CLI11::CLI11)
+deckhand_add_executable(record_bench SOURCES record_bench.cpp DEPS deckhand::dds deckhand::launch deckhand::mcap CLI11::CLI11)
 target_compile_definitions(record_bench PRIVATE DECKHAND_CLI="$<TARGET_FILE:deckhand>")
 add_dependencies(record_bench deckhand)

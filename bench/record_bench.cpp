@@ -10,7 +10,9 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -19,6 +21,7 @@
 #include "deckhand/dds/participant.hpp"
 #include "deckhand/dds/writer.hpp"
 #include "deckhand/launch/process_set.hpp"
+#include "deckhand/mcap/reader.hpp"
 
 namespace {
 
@@ -53,6 +56,76 @@ double load_average() {
   return l;
 }
 
+// Where the samples of a recording were between write() and the recorder's reception: the
+// recorder's log time is the DDS reception timestamp (taken when the SHM receive thread of the
+// recorder processes the message it popped from its port), the publish time the writer's
+// source timestamp (taken in write(), which pushes to the port before it returns). So at time t
+// the recorded samples with publish <= t < log are exactly those in the recorder's SHM port
+// queue (or in the writer's segment on their way to it). Returns the largest such depth, and
+// for every gap in the sequence the depth right after the last sample before the gap was
+// pushed: a port queue overflow drops new samples when the queue holds port_queue_capacity
+// descriptors, so each gap then starts at a depth equal to that capacity.
+struct InFlight {
+  std::size_t max_depth = 0;
+  double max_latency_ms = 0.0;
+  std::size_t gaps = 0;
+  std::size_t depth_before_gap_min = 0;
+  std::size_t depth_before_gap_max = 0;
+  std::vector<std::string> first_gaps;  // details of the first few gaps
+};
+
+InFlight in_flight(const std::string& path) {
+  std::vector<std::uint64_t> pub, rx;
+  std::vector<std::uint32_t> seq;
+  const auto r = mcap::McapReader::open(path);
+  r.for_each_message({}, [&](const mcap::MessageView& m) {
+    seq.push_back(m.sequence);
+    pub.push_back(m.publish_time_ns);
+    rx.push_back(m.log_time_ns);
+  });
+  // In write order (sequence): publish times are monotone there.
+  std::vector<std::size_t> order(seq.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return seq[a] < seq[b]; });
+  std::vector<std::uint64_t> pub_s, rx_sorted = rx;
+  std::vector<std::uint32_t> seq_s;
+  for (std::size_t i : order) {
+    pub_s.push_back(pub[i]);
+    seq_s.push_back(seq[i]);
+  }
+  std::sort(rx_sorted.begin(), rx_sorted.end());
+  auto depth_at = [&](std::uint64_t t) {
+    const auto pushed = std::upper_bound(pub_s.begin(), pub_s.end(), t) - pub_s.begin();
+    const auto popped = std::upper_bound(rx_sorted.begin(), rx_sorted.end(), t) - rx_sorted.begin();
+    return pushed > popped ? static_cast<std::size_t>(pushed - popped) : std::size_t{0};
+  };
+  InFlight f;
+  f.depth_before_gap_min = std::numeric_limits<std::size_t>::max();
+  for (std::size_t k = 0; k < pub_s.size(); ++k) {
+    const std::size_t d = depth_at(pub_s[k]);
+    f.max_depth = std::max(f.max_depth, d);
+    const std::size_t i = order[k];
+    if (rx[i] > pub[i]) f.max_latency_ms = std::max(f.max_latency_ms, static_cast<double>(rx[i] - pub[i]) * 1e-6);
+    if (k + 1 < pub_s.size() && seq_s[k + 1] > seq_s[k] + 1) {
+      ++f.gaps;
+      f.depth_before_gap_min = std::min(f.depth_before_gap_min, d);
+      f.depth_before_gap_max = std::max(f.depth_before_gap_max, d);
+      if (f.first_gaps.size() < 6) {
+        const std::size_t j = order[k + 1];
+        const double t0 = static_cast<double>(pub_s[0]);
+        std::ostringstream os;
+        os << "    gap after seq " << seq_s[k] << ": " << (seq_s[k + 1] - seq_s[k] - 1) << " lost; before it pub "
+           << (static_cast<double>(pub[i]) - t0) * 1e-6 << " ms rx " << (static_cast<double>(rx[i]) - t0) * 1e-6
+           << " ms (depth " << d << "), after it pub " << (static_cast<double>(pub[j]) - t0) * 1e-6 << " ms rx "
+           << (static_cast<double>(rx[j]) - t0) * 1e-6 << " ms (depth " << depth_at(pub[j]) << ")";
+        f.first_gaps.push_back(os.str());
+      }
+    }
+  }
+  if (f.gaps == 0) f.depth_before_gap_min = 0;
+  return f;
+}
+
 std::string read(const std::string& p) {
   std::ifstream in(p);
   std::stringstream ss;
@@ -69,25 +142,35 @@ int main(int argc, char** argv) {
   std::string deckhand = DECKHAND_CLI;
   int domain = 79;
   std::string take_poll_ms = "1";
+  std::string writer_profiles, recorder_profiles;
+  bool keep = false;
+  bool show_gaps = false;
   app.add_option("--seconds", seconds, "Publishing time per rate");
   app.add_option("--rates", rates, "Message rates to try, msg/s");
   app.add_option("--deckhand", deckhand, "The deckhand tool");
   app.add_option("--domain", domain, "DDS domain");
   app.add_option("--take-poll", take_poll_ms, "The recorder's --take-poll, ms (0: a wake-up per sample)");
+  app.add_option("--writer-profiles", writer_profiles, "Profiles file of this (writing) process; default as every process");
+  app.add_option("--recorder-profiles", recorder_profiles, "Profiles file of the recorder ($DECKHAND_DDS_PROFILES)");
+  app.add_flag("--gaps", show_gaps, "Print the first gaps of each run (times from the first sample)");
+  app.add_flag("--keep", keep, "Keep the recordings (their directory is printed)");
   CLI11_PARSE(app, argc, argv);
   const auto dir = std::filesystem::temp_directory_path() / ("record_bench_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
-  const std::map<std::string, std::string> env = {{"DECKHAND_DOMAIN_ID", std::to_string(domain)}};
+  std::map<std::string, std::string> env = {{"DECKHAND_DOMAIN_ID", std::to_string(domain)}};
+  if (!recorder_profiles.empty()) env["DECKHAND_DDS_PROFILES"] = recorder_profiles;
   ::setenv("DECKHAND_DOMAIN_ID", std::to_string(domain).c_str(), 1);
   std::string last_file;
   {
     dds::ParticipantOptions po;
     po.name = "record_bench";
+    po.profiles_file = writer_profiles;
     dds::Participant participant(po);
     dds::Writer<msg::VehicleState> writer(participant);  // deckhand_frame_writer, as sim_core's
     std::cout << "profiles: " << participant.profiles_file() << "\n"
               << "rate msg/s | sent | recorded | lost (sequence gaps / DDS rejected / DDS lost / queue dropped) | "
-                 "queue high water | recorder CPU | CPU per 1000 msg | load\n";
+                 "queue high water | recorder CPU | CPU per 1000 msg | load | in flight: max depth, "
+                 "max latency, depth at each gap (min..max)\n";
     for (double rate : rates) {
       launch::ProcessSet set;
       const std::string out = (dir / ("rec_" + std::to_string(static_cast<long>(rate)) + ".mcap")).string();
@@ -132,7 +215,16 @@ int main(int argc, char** argv) {
                 << (ok ? 0 : static_cast<long>(sent) - received) << " (" << gaps << " / " << rejected << " / "
                 << dds_lost << " / " << dropped << ") | " << high_water << " | " << cpu << " s | "
                 << 1000.0 * cpu / static_cast<double>(sent) * 1e3 << " ms | " << load_average()
-                << (ok ? "" : "  LOSS") << std::endl;
+                << " | ";
+      try {
+        const InFlight f = in_flight(out);
+        std::cout << f.max_depth << ", " << f.max_latency_ms << " ms, " << f.gaps << " gaps";
+        if (f.gaps) std::cout << " at " << f.depth_before_gap_min << ".." << f.depth_before_gap_max;
+        if (show_gaps) for (const auto& g : f.first_gaps) std::cout << "\n" << g;
+      } catch (const std::exception& e) {
+        std::cout << "(" << e.what() << ")";
+      }
+      std::cout << (ok ? "" : "  LOSS") << std::endl;
       last_file = out;
       set.stop_all();
     }
@@ -144,6 +236,10 @@ int main(int argc, char** argv) {
   set.wait(rp, std::chrono::seconds(120));
   std::cout << read(log);
   set.stop_all();
-  std::filesystem::remove_all(dir);
+  if (keep) {
+    std::cout << "recordings kept in " << dir.string() << "\n";
+  } else {
+    std::filesystem::remove_all(dir);
+  }
   return 0;
 }

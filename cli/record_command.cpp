@@ -12,6 +12,9 @@
 #include <memory>
 #include <thread>
 
+#include <cstdlib>
+#include <fastdds/dds/log/Log.hpp>
+
 #include "cli/commands.hpp"
 #include "cli/option_checks.hpp"
 #include "deckhand/mcap/compression.hpp"
@@ -39,7 +42,7 @@ struct RecordArgs {
   std::string out;
   std::string topics, exclude;
   int domain = -1;
-  std::string dds_profile = "deckhand_local";
+  std::string dds_profile = record::kRecorderParticipantProfile;
   double duration_s = 0.0;
   std::string compression = "zstd";
   double flush_period_s = 1.0;
@@ -64,6 +67,7 @@ int run_record(const RecordArgs& a) {
   o.capture.filter.include = record::split_patterns(a.topics);
   o.capture.filter.exclude = record::split_patterns(a.exclude);
   o.capture.take_poll_period_s = a.take_poll_ms * 1e-3;
+  if (std::getenv("DECKHAND_FASTDDS_WARNINGS")) eprosima::fastdds::dds::Log::SetVerbosity(eprosima::fastdds::dds::Log::Warning);
   o.writer.compression = mcap::parse_compression(a.compression);
   o.writer.flush_period_s = a.flush_period_s;
   o.writer.chunk_size_bytes = a.chunk_size_bytes;
@@ -133,7 +137,7 @@ void add_record_command(CLI::App& app) {
   cmd->add_option("--topics", a->topics, "Topics to record: comma-separated globs ('Vehicle*,TireForces'); default all");
   cmd->add_option("--exclude", a->exclude, "Topics not to record (globs)");
   cmd->add_option("--domain", a->domain, "DDS domain id (default $DECKHAND_DOMAIN_ID, else 0)")->check(CLI::Range(0, 232));
-  cmd->add_option("--dds-profile", a->dds_profile, "Participant profile (deckhand_local, deckhand_discovery_client, ...)");
+  cmd->add_option("--dds-profile", a->dds_profile, "Participant profile (default deckhand_recorder_local; deckhand_discovery_client, ...)");
   cmd->add_option("--duration", a->duration_s, "Stop after this long, s (wall clock)")
       ->check(plausible_positive(config::Quantity::kDuration_s));
   cmd->add_option("--compression", a->compression, "Chunk compression")->check(CLI::IsMember({"zstd", "lz4", "none"}));

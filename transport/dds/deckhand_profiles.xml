@@ -43,6 +43,19 @@
         <!-- 1 MiB segment per participant: ~1000 VehicleState-sized samples in flight. -->
         <segment_size>1048576</segment_size>
       </transport_descriptor>
+      <!-- The recorder's UDP (deckhand_recorder_local): as deckhand_udp_loopback with a 4 MiB
+           socket receive buffer (default: net.core.rmem_default, 208 KiB here, about 166
+           VehicleState datagrams; Linux caps the request at net.core.rmem_max). Why: see
+           deckhand_recorder_local below. -->
+      <transport_descriptor>
+        <transport_id>deckhand_udp_loopback_recorder</transport_id>
+        <type>UDPv4</type>
+        <interfaceWhiteList>
+          <address>127.0.0.1</address>
+        </interfaceWhiteList>
+        <maxInitialPeersRange>32</maxInitialPeersRange>
+        <receiveBufferSize>4194304</receiveBufferSize>
+      </transport_descriptor>
       <!-- UDP on every interface, for the multi-host discovery-server profile. -->
       <transport_descriptor>
         <transport_id>deckhand_udp_network</transport_id>
@@ -85,6 +98,52 @@
         </builtin>
         <allocation>
           <!-- Preallocated proxies for the usual set-up; may still grow (maximum unset). -->
+          <total_participants><initial>8</initial></total_participants>
+          <total_readers><initial>16</initial></total_readers>
+          <total_writers><initial>16</initial></total_writers>
+        </allocation>
+      </rtps>
+    </participant>
+
+    <!--
+      The recorder's participant (deckhand record, launch --record): deckhand_local with a
+      4 MiB UDP receive buffer. Every participant announces an SHM and a UDP unicast locator
+      for user data, and Fast DDS 2.9 sends each sample to a same-host reader over BOTH
+      (each transport selects its own locators; nothing drops the UDP one): the recorder's
+      best-effort reader gets every sample twice, from its SHM receive thread and its UDP
+      receive thread, keeps the first copy and discards any sample older than one already
+      delivered. A sample is lost when one path drops it while the other is behind: the UDP
+      socket buffer (208 KiB default: 166 samples, 8 ms at 20 000 msg/s) overflows while the
+      SHM thread lags, and the UDP thread then delivers a newer sample first (bench/
+      record_bench measured every gap at a depth of 166..167 samples in flight). With 4 MiB
+      (the kernel doubles it: about 6500 VehicleState datagrams, 0.3 s at 20 000 msg/s) the
+      UDP path holds what a descheduled recorder has not yet taken, and the SHM path (the
+      writer's 512 buffers) no longer decides. recorder/README.md, "Where samples were lost".
+    -->
+    <participant profile_name="deckhand_recorder_local">
+      <rtps>
+        <name>deckhand</name>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>deckhand_shm</transport_id>
+          <transport_id>deckhand_udp_loopback_recorder</transport_id>
+        </userTransports>
+        <builtin>
+          <discovery_config>
+            <discoveryProtocol>SIMPLE</discoveryProtocol>
+            <leaseDuration><sec>3</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+          <metatrafficUnicastLocatorList>
+            <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+          </metatrafficUnicastLocatorList>
+          <initialPeersList>
+            <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+          </initialPeersList>
+          <readerHistoryMemoryPolicy>PREALLOCATED_WITH_REALLOC</readerHistoryMemoryPolicy>
+          <writerHistoryMemoryPolicy>PREALLOCATED_WITH_REALLOC</writerHistoryMemoryPolicy>
+        </builtin>
+        <allocation>
           <total_participants><initial>8</initial></total_participants>
           <total_readers><initial>16</initial></total_readers>
           <total_writers><initial>16</initial></total_writers>

@@ -27,15 +27,21 @@
 
 namespace deckhand::record {
 
-// Participant options with a name and every other field at its default.
-inline dds::ParticipantOptions named(const std::string& name) {
+// The recorder's participant profile (transport/dds/deckhand_profiles.xml): deckhand_local
+// with a 4 MiB UDP receive buffer, because each same-host sample arrives over SHM and UDP and
+// a drop on either path while the other lags loses it (recorder/README.md).
+inline constexpr const char* kRecorderParticipantProfile = "deckhand_recorder_local";
+
+// Participant options with a name and profile and every other field at its default.
+inline dds::ParticipantOptions named(const std::string& name, const std::string& profile = dds::kLocalProfile) {
   dds::ParticipantOptions o;
   o.name = name;
+  o.profile = profile;
   return o;
 }
 
 struct CaptureOptions {
-  dds::ParticipantOptions participant = named("deckhand_recorder");
+  dds::ParticipantOptions participant = named("deckhand_recorder", kRecorderParticipantProfile);
   std::string reader_profile = dds::kRecorderReaderProfile;
   TopicFilter filter;
   // Sleep between drains while samples keep coming, s; 0: back to the WaitSet after each
