@@ -145,6 +145,7 @@ int main(int argc, char** argv) {
   std::string writer_profiles, recorder_profiles;
   bool keep = false;
   bool show_gaps = false;
+  std::string compare_profile;
   app.add_option("--seconds", seconds, "Publishing time per rate");
   app.add_option("--rates", rates, "Message rates to try, msg/s");
   app.add_option("--deckhand", deckhand, "The deckhand tool");
@@ -152,6 +153,8 @@ int main(int argc, char** argv) {
   app.add_option("--take-poll", take_poll_ms, "The recorder's --take-poll, ms (0: a wake-up per sample)");
   app.add_option("--writer-profiles", writer_profiles, "Profiles file of this (writing) process; default as every process");
   app.add_option("--recorder-profiles", recorder_profiles, "Profiles file of the recorder ($DECKHAND_DDS_PROFILES)");
+  app.add_option("--compare-profile", compare_profile,
+                 "Also run each rate with the recorder on this participant profile (e.g. deckhand_local), right after");
   app.add_flag("--gaps", show_gaps, "Print the first gaps of each run (times from the first sample)");
   app.add_flag("--keep", keep, "Keep the recordings (their directory is printed)");
   CLI11_PARSE(app, argc, argv);
@@ -171,11 +174,20 @@ int main(int argc, char** argv) {
               << "rate msg/s | sent | recorded | lost (sequence gaps / DDS rejected / DDS lost / queue dropped) | "
                  "queue high water | recorder CPU | CPU per 1000 msg | load | in flight: max depth, "
                  "max latency, depth at each gap (min..max)\n";
+    // Each rate with the recorder's default participant profile, then (--compare-profile) with
+    // another one right after it: an A/B pair under the same machine load.
+    std::vector<std::pair<double, std::string>> runs;
     for (double rate : rates) {
+      runs.emplace_back(rate, "");
+      if (!compare_profile.empty()) runs.emplace_back(rate, compare_profile);
+    }
+    for (const auto& [rate, profile] : runs) {
       launch::ProcessSet set;
-      const std::string out = (dir / ("rec_" + std::to_string(static_cast<long>(rate)) + ".mcap")).string();
+      const std::string out = (dir / ("rec_" + std::to_string(static_cast<long>(rate)) + (profile.empty() ? "" : "_" + profile) + ".mcap")).string();
+      std::vector<std::string> args = {"record", "--out", out, "--topics", "VehicleState", "--quiet", "--take-poll", take_poll_ms};
+      if (!profile.empty()) args.insert(args.end(), {"--dds-profile", profile});
       const std::string log = out + ".log";
-      const pid_t rec = set.start({"record", deckhand, {"record", "--out", out, "--topics", "VehicleState", "--quiet", "--take-poll", take_poll_ms}, env, log, "stdout"});
+      const pid_t rec = set.start({"record", deckhand, args, env, log, "stdout"});
       while (!std::filesystem::exists(out + ".part")) std::this_thread::sleep_for(std::chrono::milliseconds(20));
       writer.wait_for_readers(1, std::chrono::seconds(10));
       std::this_thread::sleep_for(std::chrono::milliseconds(300));
@@ -211,7 +223,7 @@ int main(int argc, char** argv) {
       const long high_water = number_after(text, "queue high water ");
       const long dropped = number_after(text, ", dropped ");
       const bool ok = text.find("record: nothing lost") != std::string::npos && received == static_cast<long>(sent);
-      std::cout << rate << " (achieved " << static_cast<long>(achieved) << ") | " << sent << " | " << received << " | "
+      std::cout << (profile.empty() ? "" : profile + " ") << rate << " (achieved " << static_cast<long>(achieved) << ") | " << sent << " | " << received << " | "
                 << (ok ? 0 : static_cast<long>(sent) - received) << " (" << gaps << " / " << rejected << " / "
                 << dds_lost << " / " << dropped << ") | " << high_water << " | " << cpu << " s | "
                 << 1000.0 * cpu / static_cast<double>(sent) * 1e3 << " ms | " << load_average()
