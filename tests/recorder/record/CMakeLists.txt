@@ -6,7 +6,7 @@ deckhand_add_test(record_unit_test
   LABELS recorder
 )
 deckhand_add_recorder_system_test(record_system_test
-  SOURCES lossless_test.cpp crash_test.cpp recorder_control_test.cpp
+  SOURCES lossless_test.cpp crash_test.cpp recorder_control_test.cpp participant_profile_test.cpp
   DEPS deckhand::record
   PROCESSES sim_core tire_service rsd_controller
 )
