@@ -9,7 +9,8 @@
 //  - 60 s: case 1's lateral pivot and case 2's diagonal move, out and back, castor friction
 //    hidden, clean inputs (the original diagnose benchmark, ten candidates).
 // Benchmarks:
-//  BM_BaselineRun30s        one physical run of the 30 s file (the unit everything costs);
+//  BM_BaselineRun30s/1      one physical run of the 30 s file (the unit everything costs);
+//                           /0 the same with the former polyline inputs (restart per knot);
 //  BM_TurnSlipRun30s        the same with turn slip on;
 //  BM_CompareAddTurnSlip30s what `deckhand compare t30.csv --add turn_slip --threads 2` does;
 //  BM_Diagnose30s           what `deckhand diagnose t30.csv --threads 2` does (every candidate);
@@ -115,12 +116,13 @@ const wb::Measurement& measurement_30s() {
 }
 
 // Runs `work` once on a fresh runner (fresh cache) and sets the counters.
-void measure(benchmark::State& state, const std::function<std::string(const wb::SimRunner&)>& work) {
+void measure(benchmark::State& state, const std::function<std::string(const wb::SimRunner&)>& work,
+             const wb::SimRunnerOptions& options = {}) {
   std::string label;
   wb::RunStatistics s;
   double cpu = 0.0;
   for (auto _ : state) {
-    const wb::SimRunner runner;
+    const wb::SimRunner runner(options);
     const double cpu0 = process_cpu_s();
     label = work(runner);
     cpu = process_cpu_s() - cpu0;
@@ -158,15 +160,22 @@ wb::DiagnoseOptions cli_options() {
   return o;
 }
 
+// Arg 1: the smoothed claw inputs as cubic splines (the runner's default); arg 0: as the
+// former knot polyline with a CVODE restart at every knot (the before of issue 10).
 void BM_BaselineRun30s(benchmark::State& state) {
   const wb::Measurement& m = measurement_30s();
-  measure(state, [&](const wb::SimRunner& runner) {
-    const wb::ModelRun r = runner.run(m, {});
-    benchmark::DoNotOptimize(r);
-    return std::string("one run");
-  });
+  wb::SimRunnerOptions o;
+  o.smooth_input_spline = state.range(0) != 0;
+  measure(
+      state,
+      [&](const wb::SimRunner& runner) {
+        const wb::ModelRun r = runner.run(m, {});
+        benchmark::DoNotOptimize(r);
+        return std::string(o.smooth_input_spline ? "one run, spline inputs" : "one run, polyline inputs");
+      },
+      o);
 }
-BENCHMARK(BM_BaselineRun30s)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_BaselineRun30s)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 // The same with turn slip on at its defaults (the runs of the turn_slip fit cost more).
 void BM_TurnSlipRun30s(benchmark::State& state) {

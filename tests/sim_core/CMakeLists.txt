@@ -14,6 +14,7 @@ deckhand_add_test(sim_core_test
     frame_conditions_test.cpp
     effect_switches_test.cpp
     wheel_brake_test.cpp
+    time_series_cubic_test.cpp
   DEPS deckhand::sim_core deckhand::tire_io deckhand::tire_model
   LABELS sim_core
 )

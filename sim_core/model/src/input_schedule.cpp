@@ -16,6 +16,26 @@ TimeSeries::TimeSeries(std::vector<double> times_s, std::vector<double> values, 
       throw std::invalid_argument("TimeSeries: time not strictly increasing at sample " + std::to_string(i));
     }
   }
+  if (interp_ == Interpolation::kCubic) {
+    // Natural spline: h_(i-1) M_(i-1) + 2 (h_(i-1) + h_i) M_i + h_i M_(i+1) = 6 (d_i - d_(i-1)),
+    // d_i = (y_(i+1) - y_i) / h_i, M_0 = M_(n-1) = 0; tridiagonal (Thomas algorithm).
+    const std::size_t n = times_s_.size();
+    curvature_.assign(n, 0.0);
+    if (n < 3) return;
+    std::vector<double> diag(n, 1.0), upper(n, 0.0), rhs(n, 0.0);
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+      const double h0 = times_s_[i] - times_s_[i - 1], h1 = times_s_[i + 1] - times_s_[i];
+      const double lower = h0;
+      diag[i] = 2.0 * (h0 + h1);
+      upper[i] = h1;
+      rhs[i] = 6.0 * ((values_[i + 1] - values_[i]) / h1 - (values_[i] - values_[i - 1]) / h0);
+      // Eliminate the sub-diagonal against row i - 1 (row 0 is M_0 = 0).
+      const double f = lower / diag[i - 1];
+      diag[i] -= f * upper[i - 1];
+      rhs[i] -= f * rhs[i - 1];
+    }
+    for (std::size_t i = n - 1; i-- > 1;) curvature_[i] = (rhs[i] - upper[i] * curvature_[i + 1]) / diag[i];
+  }
 }
 
 std::size_t TimeSeries::segment(double t_s) const {
@@ -52,6 +72,12 @@ double TimeSeries::value(double t_s) const {
   if (t_s >= times_s_.back()) return values_.back();
   const std::size_t i = segment(t_s);
   if (interp_ == Interpolation::kHold) return values_[i];
+  if (interp_ == Interpolation::kCubic) {
+    const double h = times_s_[i + 1] - times_s_[i];
+    const double b = (t_s - times_s_[i]) / h, a = 1.0 - b;
+    return a * values_[i] + b * values_[i + 1] +
+           ((a * a * a - a) * curvature_[i] + (b * b * b - b) * curvature_[i + 1]) * h * h / 6.0;
+  }
   const double T = times_s_[i + 1] - times_s_[i];
   const double w = interp_ == Interpolation::kRamped && ramp_s_ > 0.0
                        ? ramped_move(t_s - times_s_[i], T, ramp_s_).fraction
@@ -64,6 +90,11 @@ double TimeSeries::slope(double t_s) const {
   if (t_s < times_s_.front() || t_s >= times_s_.back()) return 0.0;
   const std::size_t i = segment(t_s);
   const double T = times_s_[i + 1] - times_s_[i];
+  if (interp_ == Interpolation::kCubic) {
+    const double b = (t_s - times_s_[i]) / T, a = 1.0 - b;
+    return (values_[i + 1] - values_[i]) / T +
+           ((3.0 * b * b - 1.0) * curvature_[i + 1] - (3.0 * a * a - 1.0) * curvature_[i]) * T / 6.0;
+  }
   const double rate = interp_ == Interpolation::kRamped && ramp_s_ > 0.0
                           ? ramped_move(t_s - times_s_[i], T, ramp_s_).rate_per_s
                           : 1.0 / T;
@@ -98,9 +129,17 @@ InputSample InputSchedule::evaluate(double t_s) const {
 std::vector<double> InputSchedule::breakpoints_s() const {
   std::vector<double> t;
   // Sampled series kink at every sample; dense CSV inputs would stop CVODE at every
-  // sample, so only series with few samples (scripted waypoints) give breakpoints.
+  // sample, so only series with few samples (scripted waypoints) give breakpoints. A cubic
+  // spline has no kink inside its samples; it kinks only where it meets the held ends.
   constexpr std::size_t kMaxBreakpointSamples = 200;
   auto add = [&](const TimeSeries& s) {
+    if (s.interpolation() == TimeSeries::Interpolation::kCubic) {
+      if (!s.empty()) {
+        t.push_back(s.times_s().front());
+        t.push_back(s.times_s().back());
+      }
+      return;
+    }
     if (s.times_s().size() <= kMaxBreakpointSamples) t.insert(t.end(), s.times_s().begin(), s.times_s().end());
   };
   add(claw_x_m);

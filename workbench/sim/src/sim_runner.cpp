@@ -167,16 +167,21 @@ sim_core::TimeSeries SimRunner::input_series(const Measurement& m, const std::st
     } else {
       s->result = smooth_input(s->time_s, v, *sigma);
     }
-    // Knots of the smoothed path within a small fraction of the noise: straight legs
-    // collapse to their ends, so the integrator is not stopped at every logged sample.
-    const Polyline knots = simplify_polyline(s->time_s, s->result.values, options_.input_knot_tolerance * *sigma);
-    s->time_s = knots.time_s;
-    s->result.values = knots.values;
+    if (!options_.smooth_input_spline) {
+      // Knots of the smoothed path within a small fraction of the noise: straight legs
+      // collapse to their ends (a restart at each remaining knot).
+      const Polyline knots = simplify_polyline(s->time_s, s->result.values, options_.input_knot_tolerance * *sigma);
+      s->time_s = knots.time_s;
+      s->result.values = knots.values;
+    }
     s->info = {column, *sigma, s->result.jerk_psd, s->result.residual_rms};
     std::lock_guard<std::mutex> lock(mutex_);
     sm = smoothed_.emplace(key, std::move(s)).first->second;
   }
-  return sim_core::TimeSeries(sm->time_s, sm->result.values, interp);
+  const auto smooth_interp = options_.smooth_input_spline && sm->time_s.size() >= 3
+                                 ? sim_core::TimeSeries::Interpolation::kCubic
+                                 : interp;
+  return sim_core::TimeSeries(sm->time_s, sm->result.values, smooth_interp);
 }
 
 std::vector<InputSmoothing> SimRunner::input_smoothing(const Measurement& m) const {

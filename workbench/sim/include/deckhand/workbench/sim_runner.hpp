@@ -55,9 +55,12 @@ struct SimRunnerOptions {
   double output_rate_hz = 200.0;
   std::size_t cache_entries = 64;             // physical runs kept for the measurement effects
   bool smooth_noisy_inputs = true;            // false: drive the model with the raw samples
-  // The smoothed input is reduced to the knots (polyline.hpp) whose linear interpolation is
-  // within this fraction of its noise sigma of the smoothed samples (0.01 of 0.2 mm is 2 um,
-  // 4 N through the claw spring).
+  // The smoothed input drives the model as the natural cubic spline through the smoothed
+  // samples (C2: CVODE integrates through the samples without a stop). false: the former
+  // polyline, reduced to the knots (polyline.hpp) whose linear interpolation is within
+  // input_knot_tolerance of its noise sigma of the smoothed samples, with a CVODE restart
+  // at every knot (its velocity steps there); kept for the benchmark's before/after.
+  bool smooth_input_spline = true;
   double input_knot_tolerance = 0.01;
 };
 

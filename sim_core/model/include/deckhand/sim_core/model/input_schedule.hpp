@@ -21,9 +21,13 @@ namespace deckhand::sim_core {
 //      c = (value change) / (T - r)   (each ramp covers r/2 of cruise travel),
 //    so every sample is reached exactly at its time; rate is C1 (acceleration continuous,
 //    zero at the ends of each segment), the value C2. ramp_s = 0 is kLinear.
+//  kCubic: the natural cubic spline through the samples (second derivative zero at the
+//    first and last sample; de Boor, A Practical Guide to Splines, 1978, ch. IV): value C2,
+//    rate C1, so a dense smoothed measurement drives the model without kinks and the
+//    integrator needs no stop at its samples (breakpoints_s() skips it).
 class TimeSeries {
  public:
-  enum class Interpolation { kLinear, kHold, kRamped };
+  enum class Interpolation { kLinear, kHold, kRamped, kCubic };
   TimeSeries() = default;
   // Throws std::invalid_argument if sizes differ, times are not strictly increasing or
   // ramp_s is negative (ramp_s is used by kRamped only).
@@ -34,6 +38,7 @@ class TimeSeries {
   const std::vector<double>& times_s() const { return times_s_; }
   const std::vector<double>& values() const { return values_; }
   double ramp_s() const { return ramp_s_; }
+  Interpolation interpolation() const { return interp_; }
 
  private:
   // Index of the segment [t_i, t_i+1) holding t_s (inside the samples).
@@ -42,6 +47,7 @@ class TimeSeries {
   std::vector<double> values_;
   Interpolation interp_ = Interpolation::kLinear;
   double ramp_s_ = 0.0;
+  std::vector<double> curvature_;  // kCubic: second derivative at each sample
 };
 
 struct Sinusoid {
