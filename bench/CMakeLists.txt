@@ -34,3 +34,7 @@ deckhand_add_benchmark(reader_bench SOURCES reader_bench.cpp
 deckhand_add_executable(record_bench SOURCES record_bench.cpp DEPS deckhand::dds deckhand::launch CLI11::CLI11)
 target_compile_definitions(record_bench PRIVATE DECKHAND_CLI="$<TARGET_FILE:deckhand>")
 add_dependencies(record_bench deckhand)
+# Calibration of diagnose's stated confidence on imperfect-model synthetic cases (a CLI:
+# minutes; the table is in docs/workbench.md).
+deckhand_add_executable(diagnose_calibration SOURCES diagnose_calibration.cpp DEPS deckhand::workbench_sim CLI11::CLI11)
+target_compile_definitions(diagnose_calibration PRIVATE DECKHAND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
