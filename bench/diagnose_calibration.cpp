@@ -120,8 +120,9 @@ int main(int argc, char** argv) {
         c.truth_deck_mu = 0.9 * m.sidecar.deck_mu.value_or(0.9);  // the sidecar keeps the nominal
         m = wb::synthesize(c).measurement;
       }
+      const std::vector<wb::Measurement> ms = {m};  // the study's functions refer to it
       const wb::SimRunner runner;
-      const wb::StudyProblem study = wb::build_study(runner, {m}, {});
+      const wb::StudyProblem study = wb::build_study(runner, ms, {});
       const wb::DiagnoseResult d = wb::diagnose(study.problem, opt);
       verdict = d.verdict;
       confidence = d.confidence;

@@ -238,6 +238,17 @@ TEST(SimRunner, NoisyClawInputsAreSmoothedSoThatAPerfectModelReachesTheNoiseFloo
     EXPECT_GE(*ch.metrics.rms_over_noise, 0.9) << ch.column;
     EXPECT_LE(*ch.metrics.rms_over_noise, 1.3) << ch.column;
   }
+  // The smoothed path drives the model as a cubic spline: CVODE is restarted at most where
+  // it meets the held ends, not at every sample (issue 10's speed lever); the former knot
+  // polyline stops it at each knot (the count can fail).
+  EXPECT_LE(runner.statistics().reinits, 2);
+  const auto sc = runner.scenario_for(s.measurement, std::nullopt);
+  EXPECT_EQ(sc.inputs.claw_x_m.interpolation(), deckhand::sim_core::TimeSeries::Interpolation::kCubic);
+  wb::SimRunnerOptions polyline;
+  polyline.smooth_input_spline = false;
+  const wb::SimRunner polyline_runner(polyline);
+  (void)polyline_runner.run(s.measurement, {});
+  EXPECT_GT(polyline_runner.statistics().reinits, 5);
   // The same file driven by the raw samples: the probe forces are far above the noise (the
   // test would notice the smoothing missing).
   wb::SimRunnerOptions raw;
