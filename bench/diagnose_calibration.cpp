@@ -12,7 +12,9 @@
 // test's (so some are marginal), two imperfections, and a fresh noise seed each; the files
 // are the hidden-effect test's short manoeuvres (8 s lateral pivot, 12 s diagonal move).
 //
-//   build/bench/diagnose_calibration --cases 24 --threads 2
+//   build/bench/diagnose_calibration --cases 36 --threads 2
+//
+// (36 cases cover every truth and size with both imperfections; --first splits a run.)
 //
 // A CLI, not in ctest (minutes). Prints one line per case and the table (markdown).
 #include <CLI/CLI.hpp>
@@ -82,12 +84,15 @@ struct Bin {
 
 int main(int argc, char** argv) {
   CLI::App app{"Calibration of diagnose's confidence on imperfect-model synthetic cases"};
-  int n_cases = 24;
+  int n_cases = 36;
   int threads = 2;
   unsigned long long seed = 1000;
   app.add_option("--cases", n_cases, "Number of synthetic cases")->check(CLI::Range(1, 1000));
   app.add_option("--threads", threads, "Candidates screened in parallel")->check(CLI::Range(1, 64));
-  app.add_option("--seed", seed, "Seed of the first case (case i uses seed + i)");
+  app.add_option("--seed", seed, "Seed of case 0 (case i uses seed + i)");
+  int first = 0;
+  app.add_option("--first", first, "Index of the first case (cases first .. first + cases - 1; to split a run)")
+      ->check(CLI::Range(0, 100000));
   CLI11_PARSE(app, argc, argv);
 
   const double sizes[] = {1.0, 0.6, 0.3};
@@ -98,7 +103,7 @@ int main(int argc, char** argv) {
   std::vector<Bin> bins = {{0.0, 0.5}, {0.5, 0.7}, {0.7, 0.9}, {0.9, 1.0001}};
   const auto t0 = std::chrono::steady_clock::now();
   int right_total = 0;
-  for (int i = 0; i < n_cases; ++i) {
+  for (int i = first; i < first + n_cases; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     const Truth& tr = truths()[ui % truths().size()];
     const std::size_t round = ui / truths().size();
