@@ -107,7 +107,6 @@ struct AxisCurve {
   double slip_stiffness = 0.0;    // K = dF/ds at s = 0 (N/rad or N)
   double peak_force_N = 0.0;      // F_pk
   double peak_slip = 0.0;         // s_pk > 0 (rad or -)
-  double theta_peak = 0.0;        // atan-angle of the peak slip
   double peak_tangent = 0.0;      // S_pk: slip tangent of the peak (tan(s_pk) or s_pk)
   double d_peak_m = 0.0;          // F_pk / C
   double d_top_m = 0.0;           // deflection at 90 deg slip (saturation)
@@ -122,8 +121,9 @@ struct AxisCurve {
 
 double capped(double tangent) { return std::clamp(tangent, -kTangentCap, kTangentCap); }
 
+// peak_tan_alpha: tan(peak_slip) of the lateral axis if the steady model reported it (0: not known).
 AxisCurve make_axis(Axis axis, double carcass, double stiffness, double peak_force, double peak_slip,
-                    bool loaded, bool nonlinear) {
+                    double peak_tan_alpha, bool loaded, bool nonlinear) {
   AxisCurve c;
   c.axis = axis;
   c.carcass_N_per_m = carcass;
@@ -133,8 +133,9 @@ AxisCurve make_axis(Axis axis, double carcass, double stiffness, double peak_for
   c.slip_stiffness = stiffness;
   c.peak_force_N = peak_force;
   c.peak_slip = peak_slip;
-  c.theta_peak = axis == Axis::kLateral ? peak_slip : std::atan(peak_slip);
-  c.peak_tangent = axis == Axis::kLateral ? std::tan(peak_slip) : peak_slip;
+  c.peak_tangent = axis == Axis::kLongitudinal ? peak_slip
+                   : peak_tan_alpha > 0.0          ? peak_tan_alpha
+                                                   : std::tan(peak_slip);
   c.d_peak_m = peak_force / carcass;
   c.d_top_m = (1.0 + kPostPeakDeflectionFraction) * c.d_peak_m;
   c.d_onset_m = c.d_peak_m + kSlidingOnsetFraction * (c.d_top_m - c.d_peak_m);
@@ -162,16 +163,22 @@ double approx_inverse(const AxisCurve& c, double force) {
   return c.approx_a1 * z + c.approx_a2 * z * z;
 }
 
-// Post-peak map (|d| >= d_pk): slip angle theta in [theta_pk, 90 deg], positive d.
-double post_peak_theta(const AxisCurve& c, double d, double& dtheta_dd) {
+// atan-angle of the peak slip (only the post-peak map needs it).
+double theta_peak(const AxisCurve& c) {
+  return c.axis == Axis::kLateral ? c.peak_slip : std::atan(c.peak_slip);
+}
+
+// Post-peak map (|d| >= d_pk): slip angle theta in [theta_pk, 90 deg], positive d; theta_pk =
+// theta_peak(c).
+double post_peak_theta(const AxisCurve& c, double theta_pk, double d, double& dtheta_dd) {
   const double range = c.d_top_m - c.d_peak_m;
   const double rho = (d - c.d_peak_m) / range;
   if (rho >= 1.0) {
     dtheta_dd = 0.0;
     return kHalfPi;
   }
-  dtheta_dd = (kHalfPi - c.theta_peak) / range;
-  return c.theta_peak + (kHalfPi - c.theta_peak) * std::max(rho, 0.0);
+  dtheta_dd = (kHalfPi - theta_pk) / range;
+  return theta_pk + (kHalfPi - theta_pk) * std::max(rho, 0.0);
 }
 
 // Elasto-plastic ramp lambda(|d|) = xi^2, xi = (|d| - onset) / (top - onset) in [0, 1], and its
@@ -408,13 +415,18 @@ class ContactPointTransientModel final : public TransientTireModel {
   // Root beyond the peak (closed-form map, no curve evaluations): d in [d_pk, yn].
   void solve_post_peak(const AxisCurve& c, double yn, double an, double dtw, double dt, double sgn,
                        AxisState& r) const {
+    const double theta_pk = theta_peak(c);
     double d = yn;
+    // The tangent at the last iterate: the solve usually returns it, and then its tan is reused.
+    double x_last = -1.0, tan_last = 0.0;
     if (dt > 0.0) {
       const double h = loading_switch(an / kLoadingSwitchSpeed_mps);   // sgn(d) = sgn(y) here
       auto g = [&](double x, double& dg) {
         double dth = 0.0;
-        const double th = post_peak_theta(c, x, dth);
+        const double th = post_peak_theta(c, theta_pk, x, dth);
         const double t = std::tan(th);
+        x_last = x;
+        tan_last = t;
         double rel = dtw * t, drel = dtw * (1.0 + t * t) * dth;
         if (t > kTangentCap) {
           rel = dtw * kTangentCap;
@@ -429,9 +441,9 @@ class ContactPointTransientModel final : public TransientTireModel {
       d = solve_bracketed(g, c.d_peak_m, yn, std::min(yn, c.d_top_m), c.d_top_m);
     }
     double dth = 0.0;
-    const double th = post_peak_theta(c, d, dth);
+    const double th = post_peak_theta(c, theta_pk, d, dth);
     r.d_m = sgn * d;
-    r.tangent = sgn * std::tan(th);
+    r.tangent = sgn * (d == x_last ? tan_last : std::tan(th));
     r.slip = c.axis == Axis::kLateral ? sgn * th : r.tangent;
   }
 
@@ -452,10 +464,11 @@ class ContactPointTransientModel final : public TransientTireModel {
     SlipCharacteristics ch;
     if (loaded) ch = steady_.characteristics(fz, mu, pure);
     const AxisCurve lat = make_axis(Axis::kLateral, p_.lateral.carcass_stiffness_N_per_m,
-                                    ch.cornering_stiffness_N_per_rad, ch.peak_fy_N, ch.peak_alpha_rad, loaded,
+                                    ch.cornering_stiffness_N_per_rad, ch.peak_fy_N, ch.peak_alpha_rad,
+                                    ch.peak_tan_alpha, loaded,
                                     opt.nonlinear_relaxation);
     const AxisCurve lon = make_axis(Axis::kLongitudinal, p_.longitudinal.carcass_stiffness_N_per_m,
-                                    ch.slip_stiffness_N, ch.peak_fx_N, ch.peak_kappa, loaded,
+                                    ch.slip_stiffness_N, ch.peak_fx_N, ch.peak_kappa, 0.0, loaded,
                                     opt.nonlinear_relaxation);
 
     const AxisState ax = solve_axis(lon, s0.u_m(), -vsx, w, dt, fz, mu, kin.vcx_mps, pure);

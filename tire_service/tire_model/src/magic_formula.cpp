@@ -237,6 +237,7 @@ class MagicFormulaModel final : public SteadyStateModel {
     if (curve_peak(cy, u_star_y_, peak_roots_y_, peak, slip)) {
       ch.peak_fy_N = peak * scale;
       ch.peak_alpha_rad = std::abs(tangent_ ? std::atan(slip) : slip);
+      if (tangent_) ch.peak_tan_alpha = std::abs(slip);
     } else {
       const double a = kPi / 2;
       ch.peak_fy_N = std::abs(cy.value(tangent_ ? std::tan(a) : a)) * scale;

@@ -60,6 +60,7 @@ struct SlipCharacteristics {
   double camber_stiffness_N_per_rad = 0.0;      // dFy/dgamma at gamma = 0
   double peak_fy_N = 0.0;                       // max |Fy| over alpha (pure side slip)
   double peak_alpha_rad = 0.0;                  // slip angle of that peak (> 0)
+  double peak_tan_alpha = 0.0;                  // tan(peak_alpha_rad) if the model has it without a tan (else 0)
   double peak_fx_N = 0.0;                       // max |Fx| over kappa (pure longitudinal slip)
   double peak_kappa = 0.0;                      // slip of that peak (> 0)
 };
