@@ -119,6 +119,46 @@ TEST(WheelStep, WithoutSensitivityTheAnswerIsTheSameForceAndZeroSensitivity) {
   for (double d : without.sensitivity.d) EXPECT_EQ(d, 0.0);
 }
 
+// Rolling backward a tire is the tire turned round rolling forward (magic_formula.hpp): at every
+// wheel spin the longitudinal force is the forward one at the mirrored kinematics, reversed. The
+// locked wheel is kappa = -1 rolling forward and +1 rolling backward (kappa = -Vsx/|Vcx|, Vsx = Vcx
+// when locked); a wheel driven backward faster than it travels is |kappa| > 1 and must not be
+// clamped at the forward locked wheel (docs/physics.md 3).
+TEST(WheelStep, SteadyTireRollingBackwardIsTheTurnedTireRollingForwardAtAnyWheelSpin) {
+  const MainWheel w;
+  const double fz = reference_main_tire().properties.nominal_load_N;
+  const double re = w.steady->effective_rolling_radius_m(fz);
+  TransientOptions opt;
+  opt.rolling_resistance = false;
+  constexpr double kSpeed_mps = 2.0;
+  // Rim speed over travel speed: driven hard, free rolling, braked, locked, turning against the travel.
+  for (double rim_ratio : {3.0, 1.0, 0.5, 0.0, -1.0}) {
+    ContactKinematics fwd = at_rest();
+    fwd.vcx_mps = kSpeed_mps;
+    fwd.spin_radps = rim_ratio * kSpeed_mps / re;
+    ContactKinematics bwd = fwd;
+    bwd.vcx_mps = -fwd.vcx_mps;
+    bwd.spin_radps = -fwd.spin_radps;
+    const SlipInputs sf = kinematic_slips(fwd, re);
+    const SlipInputs sb = kinematic_slips(bwd, re);
+    EXPECT_DOUBLE_EQ(sb.kappa, -sf.kappa) << "rim/travel " << rim_ratio;
+    EXPECT_GE(sf.kappa, -1.0);
+    EXPECT_LE(sb.kappa, 1.0);
+    double rr = 0.0;
+    const ForceMoment ff = steady_tire_force(w.tire(false), fwd, opt, rr);
+    const ForceMoment fb = steady_tire_force(w.tire(false), bwd, opt, rr);
+    EXPECT_NEAR(fb.fx_N, -ff.fx_N, 1e-9 * fz) << "rim/travel " << rim_ratio;
+    if (rim_ratio == 3.0) {
+      EXPECT_GT(ff.fx_N, 0.0);   // driven: traction forward, and backward reversed
+    }
+  }
+  // Locked, rolling backward: exactly the locked limit +1 (denominator sqrt(Vcx^2 + v_reg^2)).
+  ContactKinematics locked = at_rest();
+  locked.vcx_mps = -kSpeed_mps;
+  const double denom = std::sqrt(kSpeed_mps * kSpeed_mps + kSteadySlipSpeed_mps * kSteadySlipSpeed_mps);
+  EXPECT_DOUBLE_EQ(kinematic_slips(locked, re).kappa, kSpeed_mps / denom);
+}
+
 // Ply steer and conicity of a steady-state tire rolling straight (ply_steer_conicity on). Physics
 // (tire_side.hpp): conicity is the cone's force c Fz, the same in both rolling directions and of
 // opposite sign on the other side; ply steer is a built-in slip angle, C_Falpha alpha_ps for small

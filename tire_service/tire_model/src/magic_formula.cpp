@@ -134,6 +134,17 @@ class MagicFormulaModel final : public SteadyStateModel {
     const double pressure = p_.INFLPRES > 0.0 ? p_.INFLPRES : p_.NOMPRES;
     dpi_ = p_.NOMPRES > 0.0 ? (pressure - p_.NOMPRES) / p_.NOMPRES : 0.0;
     inv_ref_mu_ = 1.0 / p_.reference_mu;
+    // Constants of the parameter set (the pressure factors of 4.E13, 4.E15, 4.E23, 4.E25, 4.E30,
+    // 4.E42, 4.E47 at the fixed dpi), grouped as the equations multiply them.
+    px_mu_ = 1.0 + p_.PPX3 * dpi_ + p_.PPX4 * dpi_ * dpi_;
+    px_k_ = 1.0 + p_.PPX1 * dpi_ + p_.PPX2 * dpi_ * dpi_;
+    py_mu_ = 1.0 + p_.PPY3 * dpi_ + p_.PPY4 * dpi_ * dpi_;
+    py_g_ = 1.0 + p_.PPY5 * dpi_;
+    pz_t_ = 1.0 - p_.PPZ1 * dpi_;
+    pz_r_ = 1.0 + p_.PPZ2 * dpi_;
+    kya_load_ = fz0_ * p_.PKY2 * (1.0 + p_.PPY2 * dpi_);
+    kya_amp_ = p_.PKY1 * fz0_ * (1.0 + p_.PPY1 * dpi_);
+    r0_over_fz0_ = r0_ / fz0_;
     // QDRP1 must be > 0 (4.96); a file with QDRP1 <= 0 gets the neutral 1.
     cdrp_ = p_.QDRP1 > 0.0 ? p_.QDRP1 : 1.0;
     inv_sin_half_pi_cdrp_ = 1.0 / std::sin(0.5 * kPi * cdrp_);
@@ -256,14 +267,13 @@ class MagicFormulaModel final : public SteadyStateModel {
  private:
   // Pure longitudinal curve (4.E9-4.E18) at camber gamma* and turn-slip factor zeta1.
   Curve longitudinal_curve(double fz, double dfz, double lmu, double gamma_s, double zeta1) const {
-    const double dpi = dpi_;
     Curve c;
     c.C = p_.PCX1 * p_.LCX;
-    const double mux = (p_.PDX1 + p_.PDX2 * dfz) * (1.0 + p_.PPX3 * dpi + p_.PPX4 * dpi * dpi) *
+    const double mux = (p_.PDX1 + p_.PDX2 * dfz) * px_mu_ *
                        (1.0 - p_.PDX3 * gamma_s * gamma_s) * p_.LMUX * lmu;
     c.D = mux * fz * zeta1;
     const double kxk = fz * (p_.PKX1 + p_.PKX2 * dfz) * (p_.PKX3 != 0.0 ? std::exp(p_.PKX3 * dfz) : 1.0) *
-                       (1.0 + p_.PPX1 * dpi + p_.PPX2 * dpi * dpi) * p_.LKX;
+                       px_k_ * p_.LKX;
     c.B = kxk / (c.C * c.D + kEps * sgn_pos(c.C * c.D));
     c.SH = (p_.PHX1 + p_.PHX2 * dfz) * p_.LHX;
     c.SV = fz * (p_.PVX1 + p_.PVX2 * dfz) * p_.LVX * p_.LMUX * lmu * zeta1;
@@ -275,10 +285,10 @@ class MagicFormulaModel final : public SteadyStateModel {
 
   // Cornering stiffness at gamma = 0, no turn slip (4.E25).
   double kya_gamma0(double fz) const {
-    const double x = fz / (fz0_ * p_.PKY2 * (1.0 + p_.PPY2 * dpi_));
+    const double x = fz / kya_load_;
     // sin(2 atan(x)) = 2 x / (1 + x^2) for the common PKY4 = 2.
     const double shape = p_.PKY4 == 2.0 ? 2.0 * x / (1.0 + x * x) : std::sin(p_.PKY4 * std::atan(x));
-    return p_.PKY1 * fz0_ * (1.0 + p_.PPY1 * dpi_) * shape * p_.LKY;
+    return kya_amp_ * shape * p_.LKY;
   }
 
   // dFy_MF/dgamma at alpha = kappa = gamma = phi = 0 (ISO frame), closed form: gamma* = sin(gamma)
@@ -291,7 +301,7 @@ class MagicFormulaModel final : public SteadyStateModel {
     const double kya = cy.B * (cy.C * cy.D + kEps * sgn_pos(cy.C * cy.D));
     const double kya_p = kya + kEps * sgn_pos(kya);
     const double dsvyg = fz * (p_.PVY3 + p_.PVY4 * dfz) * p_.LKYC * lmuy;            // d SVygamma / d gamma*
-    const double kyg0 = fz * (p_.PKY6 + p_.PKY7 * dfz) * (1.0 + p_.PPY5 * dpi_) * p_.LKYC;
+    const double kyg0 = fz * (p_.PKY6 + p_.PKY7 * dfz) * py_g_ * p_.LKYC;
     const double dsh = mf52_ ? p_.PHY3 * p_.LKYC : (kyg0 - dsvyg) / kya_p;            // d SHy / d gamma*
     const double x = cy.SH;                                                           // alpha* = 0
     double slope_e = 0.0;   // dFy/dE * dE/dgamma* (4.E24: E = e0 (1 -+ (PEY3 + PEY4 gamma*)))
@@ -311,7 +321,7 @@ class MagicFormulaModel final : public SteadyStateModel {
   Curve lateral_curve_gamma0(double fz, double dfz, double lmu, double kya) const {
     Curve c;
     c.C = p_.PCY1 * p_.LCY;
-    const double muy = (p_.PDY1 + p_.PDY2 * dfz) * (1.0 + p_.PPY3 * dpi_ + p_.PPY4 * dpi_ * dpi_) * p_.LMUY * lmu;
+    const double muy = (p_.PDY1 + p_.PDY2 * dfz) * py_mu_ * p_.LMUY * lmu;
     c.D = muy * fz;
     c.B = kya / (c.C * c.D + kEps * sgn_pos(c.C * c.D));
     c.SH = (p_.PHY1 + p_.PHY2 * dfz) * p_.LHY;
@@ -375,12 +385,12 @@ class MagicFormulaModel final : public SteadyStateModel {
     const double kya =
         (gamma_s == 0.0 || p_.PKY5 == 0.0)
             ? kya0 * (1.0 - p_.PKY3 * std::abs(gamma_s)) * zeta3
-            : p_.PKY1 * fz0_ * (1.0 + p_.PPY1 * dpi) * (1.0 - p_.PKY3 * std::abs(gamma_s)) *
+            : kya_amp_ * (1.0 - p_.PKY3 * std::abs(gamma_s)) *
                   std::sin(p_.PKY4 * std::atan(fz / (fz0_ * (p_.PKY2 + p_.PKY5 * gamma_s2) * (1.0 + p_.PPY2 * dpi)))) *
                   zeta3 * p_.LKY;                                                          // 4.E25
     const double kya_p = kya + kEps * sgn_pos(kya);                                         // 4.E39
     const double svyg = fz * (p_.PVY3 + p_.PVY4 * dfz) * gamma_s * p_.LKYC * lmuy * zeta2;  // 4.E28
-    const double kyg0 = fz * (p_.PKY6 + p_.PKY7 * dfz) * (1.0 + p_.PPY5 * dpi) * p_.LKYC;   // 4.E30
+    const double kyg0 = fz * (p_.PKY6 + p_.PKY7 * dfz) * py_g_ * p_.LKYC;   // 4.E30
     double zeta4 = 1.0;
     if (turn_slip) {
       const double kya0_p = kya0 * zeta3 + kEps * sgn_pos(kya0);
@@ -397,7 +407,7 @@ class MagicFormulaModel final : public SteadyStateModel {
     }
     Curve cy;
     cy.C = p_.PCY1 * p_.LCY;
-    const double muy = (p_.PDY1 + p_.PDY2 * dfz) * (1.0 + p_.PPY3 * dpi + p_.PPY4 * dpi * dpi) *
+    const double muy = (p_.PDY1 + p_.PDY2 * dfz) * py_mu_ *
                        (1.0 - p_.PDY3 * gamma_s2) * lmuy;                                    // 4.E23
     cy.D = muy * fz * zeta2;                                                                 // 4.E22
     cy.B = kya / (cy.C * cy.D + kEps * sgn_pos(cy.C * cy.D));                               // 4.E26
@@ -453,8 +463,8 @@ class MagicFormulaModel final : public SteadyStateModel {
     const double bt = (p_.QBZ1 + p_.QBZ2 * dfz + p_.QBZ3 * dfz * dfz) *
                       (1.0 + p_.QBZ4 * gamma_s + p_.QBZ5 * std::abs(gamma_s)) * p_.LKY / lmuy_safe;  // 4.E40
     const double ct = p_.QCZ1;                                                                // 4.E41
-    const double dt = (p_.QDZ1 + p_.QDZ2 * dfz) * (1.0 - p_.PPZ1 * dpi) *
-                      (1.0 + p_.QDZ3 * gamma_s + p_.QDZ4 * gamma_s2) * fz * (r0 / fz0_) * p_.LTR * zeta5;  // 4.E42
+    const double dt = (p_.QDZ1 + p_.QDZ2 * dfz) * pz_t_ *
+                      (1.0 + p_.QDZ3 * gamma_s + p_.QDZ4 * gamma_s2) * fz * r0_over_fz0_ * p_.LTR * zeta5;  // 4.E42
     const double et = std::min((p_.QEZ1 + p_.QEZ2 * dfz + p_.QEZ3 * dfz * dfz) *
                                    (1.0 + (p_.QEZ4 + p_.QEZ5 * gamma_s != 0.0
                                           ? (p_.QEZ4 + p_.QEZ5 * gamma_s) * (2.0 / kPi) * std::atan(bt * ct * alpha_t)
@@ -488,7 +498,7 @@ class MagicFormulaModel final : public SteadyStateModel {
     }
     const double dr = fz * r0 *
                           ((p_.QDZ6 + p_.QDZ7 * dfz) * p_.LRES * zeta2 +
-                           ((p_.QDZ8 + p_.QDZ9 * dfz) * (1.0 + p_.PPZ2 * dpi) +
+                           ((p_.QDZ8 + p_.QDZ9 * dfz) * pz_r_ +
                             (p_.QDZ10 + p_.QDZ11 * dfz) * std::abs(gamma_s)) *
                                gamma_s * p_.LKZC * zeta0) *
                           lmuy * cos_alpha +
@@ -518,6 +528,12 @@ class MagicFormulaModel final : public SteadyStateModel {
   double fz0_ = 0.0;
   double r0_ = 0.0;
   double dpi_ = 0.0;
+  double px_mu_ = 1.0, px_k_ = 1.0;      // pressure factors of mu_x (4.E13) and K_xk (4.E15)
+  double py_mu_ = 1.0, py_g_ = 1.0;      // of mu_y (4.E23) and K_ygamma0 (4.E30)
+  double pz_t_ = 1.0, pz_r_ = 1.0;       // of Dt (4.E42) and Dr's camber term (4.E47)
+  double kya_load_ = 1.0;                // Fz0 PKY2 (1 + PPY2 dpi) of 4.E25 at gamma = 0
+  double kya_amp_ = 0.0;                 // PKY1 Fz0 (1 + PPY1 dpi) of 4.E25
+  double r0_over_fz0_ = 0.0;             // R0 / Fz0 of 4.E42
   double inv_ref_mu_ = 1.0;
   double cdrp_ = 1.0;
   double inv_sin_half_pi_cdrp_ = 1.0;   // 1 / sin(pi/2 QDRP1), 4.94

@@ -36,7 +36,11 @@ SlipInputs kinematic_slips(const ContactKinematics& k, double rolling_radius_m) 
   const double denom = std::sqrt(k.vcx_mps * k.vcx_mps + kSteadySlipSpeed_mps * kSteadySlipSpeed_mps);
   const double vr = rolling_radius_m * k.spin_radps;
   SlipInputs s;
-  s.kappa = std::max(-1.0, -(k.vcx_mps - vr) / denom);
+  // The locked wheel is the limit: kappa = -1 rolling forward, +1 rolling backward (kappa is
+  // -Vsx/|Vcx|, and a locked wheel has Vsx = Vcx). Beyond it the wheel turns against its travel,
+  // which the curves' sliding ends cover; driving the other way (|kappa| > 1) is not clamped.
+  const double kappa = -(k.vcx_mps - vr) / denom;
+  s.kappa = k.vcx_mps < 0.0 ? std::min(kappa, 1.0) : std::max(kappa, -1.0);
   s.alpha_rad = std::atan2(-k.vcy_mps, denom);
   s.gamma_rad = k.gamma_rad;
   const double omega_z = k.yaw_rate_radps - k.spin_radps * std::sin(k.gamma_rad);

@@ -66,7 +66,8 @@ constexpr double kSteadySlipSpeed_mps = 0.05;
 
 // Slips of a steady-state tire at the contact kinematics (tire_types.hpp definitions), the
 // ratios regularised by sqrt(Vcx^2 + v_reg^2), v_reg = kSteadySlipSpeed_mps, so that they
-// stay finite at standstill.
+// stay finite at standstill; kappa is clamped at the locked wheel (-1 rolling forward, +1 rolling
+// backward, Vcx < 0).
 SlipInputs kinematic_slips(const ContactKinematics& k, double rolling_radius_m);
 
 // Steady-state tire force at the kinematics, with rolling resistance (opt.rolling_resistance,
