@@ -2,6 +2,8 @@
 // wheel step (Magic Formula with turn slip + the nonlinear transient update), the work
 // the tire service does per wheel per frame.
 //   build/bench/tire_bench --benchmark_min_time=0.5
+// Instruction counts (perf stat has no hardware counters on this VM): valgrind --tool=callgrind
+//   --toggle-collect='*ContactPointTransientModel::advance*' build/bench/tire_bench --benchmark_filter=WheelStep/mf_turn
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -77,6 +79,19 @@ void BM_WheelStep(benchmark::State& state, bool turn_slip) {
 }
 BENCHMARK_CAPTURE(BM_WheelStep, mf_transient, false);
 BENCHMARK_CAPTURE(BM_WheelStep, mf_turn_slip_transient, true);
+
+// Load reference: 16 std::atan calls (about what one wheel step makes). On this shared machine
+// absolute times drift with the load; the ratio WheelStep / AtanReference of one run does not.
+void BM_AtanReference16(benchmark::State& state) {
+  double x = 0.1;
+  for (auto _ : state) {
+    double sum = 0.0;
+    for (int k = 0; k < 16; ++k) sum += std::atan(x + 0.01 * k);
+    benchmark::DoNotOptimize(sum);
+    x = x > 5.0 ? 0.1 : x + 0.37;
+  }
+}
+BENCHMARK(BM_AtanReference16);
 
 }  // namespace
 
