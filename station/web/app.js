@@ -166,9 +166,13 @@ function showControl(c) {
   const you = c.holder_session !== 0 && c.holder_session === st.session;
   st.driving = you;
   let who = c.holder === null ? 'nobody at this station' : c.holder + (you ? ' (you)' : '');
-  if (c.other_controller) who += ' · also commanding: ' + c.other_controller;
   $('holder').textContent = who;
   $('holder').className = you ? 'you' : '';
+  // Exclusive ownership of RsdCommand: the station's commands replace rsd_controller's while
+  // it commands; the owner is what the station's own reader (sim_core's QoS) receives.
+  const o = c.carriage_owner;
+  $('owner').textContent = o ? o.source + (o.this_station ? ' (this station)' : '') : 'nobody (no RsdCommand)';
+  $('owner').className = o && o.this_station ? 'you' : '';
   st.estop = c.estop;
   $('estop').classList.toggle('on', c.estop);
   $('estop').textContent = c.estop ? 'STOPPED (latched)' : 'EMERGENCY STOP';

@@ -257,6 +257,19 @@
       the carriage to a safe stop (Health DEGRADED_CONTROLLER_LOST). AUTOMATIC liveliness
       is asserted by the participant, not by the control loop: a hung loop in a live process
       shows up as deadline misses, not as lost liveliness.
+
+      EXCLUSIVE ownership (one controller at a time, docs/dds_contract.md "Who commands"):
+      every reader of the topic (sim_core, the recorder, the station, interop readers) takes,
+      per vehicle, only the samples of the strongest writer it holds alive. Strength 10 is
+      the base of every controller (rsd_controller, a user's tool); the station raises its
+      writer to 100 while a browser holds control (DataWriter::set_qos, mutable in Fast DDS
+      2.9) and drops it to 0 and unregisters the vehicle when it lets go. Ownership passes to
+      the next writer when the owner unregisters, lowers its strength, is deleted, loses
+      liveliness (300 ms lease, a killed process) or misses the reader's deadline (20 ms at
+      sim_core: a silent owner is skipped until it writes again). Fast DDS 2.9: an EXCLUSIVE
+      writer does not match a SHARED reader nor the other way round, so every Deckhand
+      profile used on RsdCommand has an EXCLUSIVE variant below (lockstep, recorder, replay);
+      deckhand::dds picks it for this topic (topic_traits.hpp, endpoint_profile).
     -->
     <data_writer profile_name="deckhand_command_writer">
       <topic>
@@ -269,6 +282,8 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <ownership><kind>EXCLUSIVE</kind></ownership>
+        <ownershipStrength><value>10</value></ownershipStrength>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><nanosec>20000000</nanosec></period></deadline>
@@ -292,6 +307,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <ownership><kind>EXCLUSIVE</kind></ownership>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><nanosec>20000000</nanosec></period></deadline>
@@ -337,6 +353,36 @@
       <times><heartbeatPeriod><nanosec>10000000</nanosec></heartbeatPeriod></times>
       <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
     </data_writer>
+    <!-- RsdCommand in lockstep: deckhand_lockstep_writer, EXCLUSIVE, base strength 10. -->
+    <data_writer profile_name="deckhand_lockstep_command_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>32</max_samples>
+          <max_instances>16</max_instances>
+          <max_samples_per_instance>2</max_samples_per_instance>
+          <allocated_samples>32</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <ownership><kind>EXCLUSIVE</kind></ownership>
+        <ownershipStrength><value>10</value></ownershipStrength>
+        <reliability>
+          <kind>RELIABLE</kind>
+          <max_blocking_time><nanosec>100000000</nanosec></max_blocking_time>
+        </reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration><nanosec>300000000</nanosec></lease_duration>
+          <announcement_period><nanosec>100000000</nanosec></announcement_period>
+        </liveliness>
+        <publishMode><kind>SYNCHRONOUS</kind></publishMode>
+      </qos>
+      <!-- Heartbeat every 10 ms so a lost sample is repaired within ~10 ms. -->
+      <times><heartbeatPeriod><nanosec>10000000</nanosec></heartbeatPeriod></times>
+      <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
+    </data_writer>
     <data_reader profile_name="deckhand_lockstep_reader">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
@@ -348,6 +394,28 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration><nanosec>300000000</nanosec></lease_duration>
+        </liveliness>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
+    </data_reader>
+    <!-- RsdCommand in lockstep: deckhand_lockstep_reader, EXCLUSIVE (see deckhand_command_writer). -->
+    <data_reader profile_name="deckhand_lockstep_command_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>32</max_samples>
+          <max_instances>16</max_instances>
+          <max_samples_per_instance>2</max_samples_per_instance>
+          <allocated_samples>32</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <ownership><kind>EXCLUSIVE</kind></ownership>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <liveliness>
@@ -482,6 +550,24 @@
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
+    <!-- RsdCommand at the recorder: deckhand_recorder_reader, EXCLUSIVE: it records the owner's stream, what sim_core obeys (docs/dds_contract.md; no deadline here, so an owner is left only when it unregisters, lowers its strength, leaves or loses liveliness). -->
+    <data_reader profile_name="deckhand_recorder_command_reader">
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>1048576</max_samples>
+          <max_instances>64</max_instances>
+          <max_samples_per_instance>16384</max_samples_per_instance>
+          <allocated_samples>256</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <ownership><kind>EXCLUSIVE</kind></ownership>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
 
     <!--
       Replay: republishes recorded bytes. Offers what every best-effort Deckhand reader
@@ -500,6 +586,32 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <deadline><period><nanosec>5000000</nanosec></period></deadline>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration><nanosec>300000000</nanosec></lease_duration>
+          <announcement_period><nanosec>100000000</nanosec></announcement_period>
+        </liveliness>
+        <publishMode><kind>SYNCHRONOUS</kind></publishMode>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+    <!-- RsdCommand replayed: deckhand_replay_writer, EXCLUSIVE, base strength 10. -->
+    <data_writer profile_name="deckhand_replay_command_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>64</max_samples>
+          <max_instances>64</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>64</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <ownership><kind>EXCLUSIVE</kind></ownership>
+        <ownershipStrength><value>10</value></ownershipStrength>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><nanosec>5000000</nanosec></period></deadline>

@@ -13,9 +13,12 @@
 #include <mutex>
 #include <thread>
 
+#include <fastdds/dds/publisher/DataWriter.hpp>
+
 #include "deckhand/dds/callback_reader_thread.hpp"
 #include "deckhand/dds/participant.hpp"
 #include "deckhand/dds/reader.hpp"
+#include "deckhand/dds/topic_traits.hpp"
 #include "deckhand/dds/writer.hpp"
 #include "deckhand/rsd_control/controller_file.hpp"
 #include "deckhand/sim_core/io/scenario_file.hpp"
@@ -39,7 +42,7 @@ using Clock = std::chrono::steady_clock;
 
 constexpr double kMinScoredRun_s = 0.5;  // shorter runs (a reset right after a reset) are not scored
 constexpr const char* kSource = "station";
-constexpr double kOtherControllerWindow_s = 0.5;  // another RsdCommand writer this recent is "commanding"
+constexpr double kOwnerWindow_s = 0.5;  // the owner's stream is "commanding" while this recent
 
 double now_s() { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); }
 double wall_ms() {
@@ -89,9 +92,12 @@ struct Shared {
   double window_peak_probe_N = 0.0;   // largest |probe force| since the last display frame
   std::uint64_t vs_received = 0;
   double vs_seen_s = -1e300;          // steady clock of the newest VehicleState
-  // Other controllers seen on RsdCommand (not this station).
-  std::string other_source;
-  double other_seen_s = -1e300;
+  // The owner of the vehicle's RsdCommand as this station's reader sees it: the reader has
+  // the topic's QoS (EXCLUSIVE, deckhand_command_reader, as sim_core's), so it takes only the
+  // strongest live writer's samples, the stream sim_core obeys.
+  std::string owner_source;
+  bool owner_is_us = false;           // the sample came from this station's own writer
+  double owner_seen_s = -1e300;
   // Scoring.
   station::RunScorer scorer;
   bool run_active = false;            // false after end_run until a reset or load
@@ -194,8 +200,17 @@ int run_station(const StationOptions& o_in, const std::atomic<bool>& stop) {
   dds::Reader<msg::RsdCommand> cmd_reader(participant);
   std::unique_ptr<dds::Writer<msg::RsdCommand>> cmd_writer;
   std::unique_ptr<dds::Writer<msg::SimControl>> ctl_writer;
+  eprosima::fastdds::dds::InstanceHandle_t own_writer;  // to tell our samples from another station's
   if (!o.view_only) {
+    // rsd_controller's QoS (deckhand_command_writer), strength 0 while the station does not
+    // command (it writes nothing then), kCommandTakeoverStrength while it commands (the
+    // commander thread below switches it).
     cmd_writer = std::make_unique<dds::Writer<msg::RsdCommand>>(participant);
+    if (!cmd_writer->set_ownership_strength(0)) {
+      throw std::runtime_error("station: cannot set the RsdCommand writer's ownership strength (profile " +
+                               cmd_writer->profile() + ")");
+    }
+    own_writer = cmd_writer->native()->get_instance_handle();
     ctl_writer = std::make_unique<dds::Writer<msg::SimControl>>(participant);
   }
   const std::uint32_t vid = o.vehicle_id;
@@ -380,16 +395,18 @@ int run_station(const StationOptions& o_in, const std::atomic<bool>& stop) {
       return;
     }
     if (const auto* tc = std::get_if<station::TakeControl>(&bc)) {
-      std::string other;
+      // The station replaces a controller of the base strength (rsd_controller, a user's tool:
+      // ownership, docs/dds_contract.md); another station commanding has the same strength,
+      // so taking over from it would be decided by GUID order, not by the trainee: refused.
+      bool other_station = false;
       {
         std::lock_guard<std::mutex> lk(sh.m);
-        if (t - sh.other_seen_s < kOtherControllerWindow_s) other = sh.other_source;
+        other_station = t - sh.owner_seen_s < kOwnerWindow_s && !sh.owner_is_us && sh.owner_source == kSource;
       }
       std::lock_guard<std::mutex> lk(arb_m);
-      if (!other.empty() && arbiter.holder() != session) {
-        // sim_core merges several writers newest-wins: never mix the station's commands with another's.
+      if (other_station && arbiter.holder() != session) {
         reply(session, {{"type", "error"},
-                        {"message", "command refused: " + other + " is commanding this vehicle; stop it first (one controller at a time)"}});
+                        {"message", "command refused: another station commands this vehicle (one controller at a time)"}});
       } else if (!arbiter.take(session, tc->name, t)) {
         reply(session, {{"type", "error"}, {"message", "command refused: " + arbiter.holder_name() + " holds control"}});
       } else {
@@ -505,13 +522,12 @@ int run_station(const StationOptions& o_in, const std::atomic<bool>& stop) {
       dds::ThreadOptions{"station-health", 0});
   dds::CallbackReaderThread<msg::RsdCommand> cmd_in(
       cmd_reader,
-      [&](const msg::RsdCommand& c, const eprosima::fastdds::dds::SampleInfo&) {
+      [&](const msg::RsdCommand& c, const eprosima::fastdds::dds::SampleInfo& info) {
         if (c.vehicle_id() != vid) return;
-        const std::string source(c.source().c_str());
-        if (source == kSource) return;
         std::lock_guard<std::mutex> lk(sh.m);
-        sh.other_source = source;
-        sh.other_seen_s = now_s();
+        sh.owner_source = c.source().c_str();
+        sh.owner_is_us = !o.view_only && info.publication_handle == own_writer;
+        sh.owner_seen_s = now_s();
       },
       dds::ThreadOptions{"station-cmd", 0});
 
@@ -538,6 +554,8 @@ int run_station(const StationOptions& o_in, const std::atomic<bool>& stop) {
     const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / o.command_hz));
     auto next = Clock::now();
     msg::RsdCommand cmd;
+    cmd.vehicle_id(vid);
+    bool strong = false;  // the writer has kCommandTakeoverStrength
     while (!threads_stop.load()) {
       next = next_tick(next, period);
       std::this_thread::sleep_until(next);
@@ -546,6 +564,22 @@ int run_station(const StationOptions& o_in, const std::atomic<bool>& stop) {
       {
         std::lock_guard<std::mutex> lk(arb_m);
         out = arbiter.command(now_s());
+      }
+      // Ownership: strong while the station commands, so every reader of RsdCommand (sim_core,
+      // the recorder) takes its commands instead of rsd_controller's; on release unregister
+      // the vehicle (the readers hand it to the next writer at once; best effort) and drop to
+      // strength 0 (announced reliably through discovery: the readers re-elect even when the
+      // unregister was lost).
+      if (out.active != strong) {
+        if (!out.active) cmd_writer->unregister(cmd);
+        const std::uint32_t strength = out.active ? dds::kCommandTakeoverStrength : 0u;
+        if (cmd_writer->set_ownership_strength(strength)) {
+          strong = out.active;
+          spdlog::info("station: RsdCommand ownership strength {} ({})", strength,
+                       out.active ? "the station commands" : "control handed back");
+        } else {
+          spdlog::error("station: Fast DDS refused ownership strength {}", strength);
+        }
       }
       if (out.active) {
         msg::SimStamp stamp;
@@ -596,8 +630,9 @@ int run_station(const StationOptions& o_in, const std::atomic<bool>& stop) {
       next = next_tick(next, period);
       std::this_thread::sleep_until(next);
       bool have_vs, have_rs, have_tf, have_health, run_active;
-      double peak, other_age, vs_age;
-      std::string other, scen;
+      double peak, owner_age, vs_age;
+      bool owner_is_us;
+      std::string owner, scen;
       std::uint64_t received;
       json live;
       std::deque<json> finished;
@@ -613,8 +648,9 @@ int run_station(const StationOptions& o_in, const std::atomic<bool>& stop) {
         if (have_health) health = sh.health;
         peak = sh.window_peak_probe_N;
         sh.window_peak_probe_N = 0.0;
-        other = sh.other_source;
-        other_age = now_s() - sh.other_seen_s;
+        owner = sh.owner_source;
+        owner_is_us = sh.owner_is_us;
+        owner_age = now_s() - sh.owner_seen_s;
         received = sh.vs_received;
         vs_age = now_s() - sh.vs_seen_s;
         run_active = sh.run_active;
@@ -634,7 +670,11 @@ int run_station(const StationOptions& o_in, const std::atomic<bool>& stop) {
                    {"cmd", {{"vx_mps", out.vx_mps}, {"vy_mps", out.vy_mps}, {"hold", out.hold}}},
                    {"deadman_tripped", out.deadman_tripped},
                    {"tail_wheel_lock", out.tail_wheel_lock},
-                   {"other_controller", other_age < kOtherControllerWindow_s ? json(other) : json()},
+                   // Whose commands the carriage obeys, from this station's reader of the topic's
+                   // QoS (EXCLUSIVE, as sim_core's reader): null when nobody commands.
+                   {"carriage_owner", owner_age < kOwnerWindow_s
+                                          ? json{{"source", owner}, {"this_station", owner_is_us}}
+                                          : json()},
                    {"conditions", cond.set}};
       }
       json replay_status;

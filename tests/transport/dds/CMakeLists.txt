@@ -1,4 +1,5 @@
-# DDS transport tests. Domain ids 100..149 are theirs (one per test, see dds_test_support.hpp).
+# DDS transport tests. Domain ids 100..149 are theirs (one per test, see dds_test_support.hpp);
+# ownership_test.cpp uses 84..86 (of the station's 80..99: RsdCommand ownership is the station's).
 deckhand_add_test(dds_slot_tests
   SOURCES sample_slot_test.cpp
   DEPS deckhand::dds
@@ -8,6 +9,7 @@ find_program(FAST_DISCOVERY_SERVER fast-discovery-server REQUIRED)  # fastdds-to
 deckhand_add_test(dds_tests
   SOURCES
     pubsub_test.cpp
+    ownership_test.cpp
     profiles_test.cpp
     raw_payload_test.cpp
     shm_files_test.cpp

@@ -145,6 +145,7 @@ void expect_compatible(Participant& p, const std::string& w, const std::string& 
   EXPECT_LE(wq.deadline().period, rq.deadline().period);
   EXPECT_GE(wq.liveliness().kind, rq.liveliness().kind);
   EXPECT_LE(wq.liveliness().lease_duration, rq.liveliness().lease_duration);
+  EXPECT_EQ(wq.ownership().kind, rq.ownership().kind);  // EXCLUSIVE matches only EXCLUSIVE
 }
 
 TEST_F(Profiles, EveryWriterReaderPairOfTheContractIsCompatible) {
@@ -159,13 +160,23 @@ TEST_F(Profiles, EveryWriterReaderPairOfTheContractIsCompatible) {
                     TopicTraits<deckhand::msg::Health>::reader_profile);
   expect_compatible(p, kLockstepWriterProfile, kLockstepReaderProfile);
   // The recorder hears every writer; replay feeds every best-effort reader.
-  for (const char* w : {"deckhand_frame_writer", "deckhand_command_writer", "deckhand_control_writer",
-                        "deckhand_stream_writer", "deckhand_lockstep_writer"}) {
+  for (const char* w : {"deckhand_frame_writer", "deckhand_control_writer", "deckhand_stream_writer",
+                        "deckhand_lockstep_writer"}) {
     expect_compatible(p, w, kRecorderReaderProfile);
   }
-  for (const char* r : {"deckhand_frame_reader", "deckhand_command_reader", "deckhand_stream_reader"}) {
+  for (const char* r : {"deckhand_frame_reader", "deckhand_stream_reader"}) {
     expect_compatible(p, kReplayWriterProfile, r);
   }
+  // RsdCommand (EXCLUSIVE ownership): every role through endpoint_profile().
+  const std::string cmd = TopicTraits<deckhand::msg::RsdCommand>::topic;
+  expect_compatible(p, endpoint_profile(cmd, kLockstepWriterProfile), endpoint_profile(cmd, kLockstepReaderProfile));
+  for (const char* w : {TopicTraits<deckhand::msg::RsdCommand>::writer_profile, kLockstepWriterProfile,
+                        kReplayWriterProfile}) {
+    expect_compatible(p, endpoint_profile(cmd, w), endpoint_profile(cmd, kRecorderReaderProfile));
+    EXPECT_EQ(writer_qos(p, endpoint_profile(cmd, w)).ownership().kind, fdds::EXCLUSIVE_OWNERSHIP_QOS) << w;
+    EXPECT_EQ(writer_qos(p, endpoint_profile(cmd, w)).ownership_strength().value, kCommandBaseStrength) << w;
+  }
+  expect_compatible(p, endpoint_profile(cmd, kReplayWriterProfile), TopicTraits<deckhand::msg::RsdCommand>::reader_profile);
 }
 
 // Fast DDS checks some QoS only when an endpoint is created (e.g. max_samples >=
@@ -173,11 +184,13 @@ TEST_F(Profiles, EveryWriterReaderPairOfTheContractIsCompatible) {
 TEST_F(Profiles, EveryShippedEndpointProfileCreatesAnEndpoint) {
   Participant p(options(114));
   for (const char* w : {"deckhand_frame_writer", "deckhand_command_writer", "deckhand_control_writer",
-                        "deckhand_stream_writer", "deckhand_lockstep_writer", "deckhand_replay_writer"}) {
+                        "deckhand_stream_writer", "deckhand_lockstep_writer", "deckhand_replay_writer",
+                        "deckhand_lockstep_command_writer", "deckhand_replay_command_writer"}) {
     EXPECT_NO_THROW(Writer<deckhand::msg::SimControl>(p, w)) << w;
   }
   for (const char* r : {"deckhand_frame_reader", "deckhand_command_reader", "deckhand_control_reader",
-                        "deckhand_stream_reader", "deckhand_lockstep_reader", "deckhand_recorder_reader"}) {
+                        "deckhand_stream_reader", "deckhand_lockstep_reader", "deckhand_recorder_reader",
+                        "deckhand_lockstep_command_reader", "deckhand_recorder_command_reader"}) {
     EXPECT_NO_THROW(Reader<deckhand::msg::SimControl>(p, r)) << r;
   }
 }

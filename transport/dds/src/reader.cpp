@@ -20,17 +20,21 @@ using eprosima::fastrtps::types::ReturnCode_t;
 
 ReaderEndpoint::ReaderEndpoint(Participant& participant, const std::string& topic,
                                fdds::TypeSupport type, const std::string& profile)
-    : core_(participant.core()), topic_(topic), profile_(profile) {
+    : core_(participant.core()), topic_(topic), profile_(endpoint_profile(topic, profile)) {
   fdds::Topic* t = participant.topic(topic, std::move(type));
   fdds::DataReaderQos qos;
-  if (core_->subscriber->get_datareader_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
-    throw DdsError("deckhand::dds: no data_reader profile '" + profile + "' in '" +
+  if (core_->subscriber->get_datareader_qos_from_profile(profile_, qos) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("deckhand::dds: no data_reader profile '" + profile_ + "' in '" +
                    core_->profiles_file + "' (topic '" + topic + "')");
+  }
+  if (exclusive_topic(topic) && qos.ownership().kind != fdds::EXCLUSIVE_OWNERSHIP_QOS) {
+    throw DdsError("deckhand::dds: topic '" + topic + "' has EXCLUSIVE ownership, but data_reader profile '" +
+                   profile_ + "' of '" + core_->profiles_file + "' is SHARED (it would match no writer)");
   }
   reader_ = core_->subscriber->create_datareader(t, qos);
   if (reader_ == nullptr) {
     throw DdsError("deckhand::dds: cannot create the reader of topic '" + topic +
-                   "' with data_reader profile '" + profile + "' of '" + core_->profiles_file +
+                   "' with data_reader profile '" + profile_ + "' of '" + core_->profiles_file +
                    "' (see the Fast DDS log above)");
   }
 }

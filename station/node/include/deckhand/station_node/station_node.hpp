@@ -1,12 +1,17 @@
 // StationNode: the operator-training station as one more DDS participant (issue 12,
 // station/README.md). It bridges the running simulation to browsers:
 // Reads   deckhand/VehicleState, deckhand/RsdState, deckhand/TireForces (frame QoS, 1 kHz),
-//         deckhand/Health (stream QoS), deckhand/RsdCommand (command QoS: who else commands).
+//         deckhand/Health (stream QoS), deckhand/RsdCommand (command QoS, EXCLUSIVE: the
+//         stream of the writer that owns the vehicle, i.e. whose commands sim_core obeys).
 //         A replay publishes the same topics (the recorder's replay, issue 11): the station
 //         shows it as it shows a live core (--view-only: no commands).
 // Writes  deckhand/RsdCommand (rsd_controller's QoS, deckhand_command_writer; source
 //         "station") at command_hz while a browser holds control or the emergency stop is
-//         latched; deckhand/SimControl (reliable) for the instructor's commands.
+//         latched, with ownership strength 100 then (rsd_controller's is 10: every reader
+//         takes the station's commands instead), 0 and the vehicle unregistered on release
+//         (control goes back to rsd_controller); a killed station loses it after the 300 ms
+//         liveliness lease (sim_core: after its 20 ms deadline); deckhand/SimControl
+//         (reliable) for the instructor's commands.
 // Threads: DDS reader threads only copy the newest sample into a snapshot under a short lock
 //         and feed the scorer (every sample); a display thread sends the JSON snapshot to every
 //         browser at display_hz (the WebSocket sends happen on the server's I/O thread, so a
@@ -35,7 +40,7 @@ struct StationOptions {
   std::string dds_profile = "deckhand_local";
   std::uint32_t vehicle_id = 1;
   double display_hz = 30.0;
-  double command_hz = 50.0;
+  double command_hz = 100.0;         // > 50 Hz: sim_core's reader skips an owner silent for its 20 ms deadline
   double deadman_s = 0.5;         // keys send keyup; this catches a frozen or lost browser
   bool view_only = false;            // a replay or an observer: no RsdCommand, no SimControl
   bool require_token = false;        // a token even on loopback (a shared host)

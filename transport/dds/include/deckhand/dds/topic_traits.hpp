@@ -12,12 +12,21 @@
 //   Health        deckhand/Health          deckhand_stream_writer / _reader
 // Lockstep runs pass kLockstepWriterProfile / kLockstepReaderProfile for the frame topics.
 //
+// RsdCommand is an EXCLUSIVE-ownership topic (one controller at a time: every reader takes a
+// vehicle's commands only from the strongest live writer; docs/dds_contract.md). An
+// EXCLUSIVE endpoint does not match a SHARED one, so each role profile used on it has an
+// EXCLUSIVE variant: endpoint_profile() maps deckhand_lockstep_writer/_reader,
+// deckhand_recorder_reader and deckhand_replay_writer to their _command_ profiles for that
+// topic; Writer / Reader / RawWriter / RawReader call it, so no call site names them, and
+// refuse an endpoint of an exclusive topic whose profile is not EXCLUSIVE.
+//
 // Also vehicle_key(sample): the @key vehicle_id, 0 for unkeyed types.
 // Copying any of these types never allocates: arrays are std::array and bounded strings
 // are eprosima::fastrtps::fixed_string<N> (inline storage).
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <type_traits>
 #include <utility>
 
@@ -29,6 +38,24 @@ inline constexpr const char* kLockstepWriterProfile = "deckhand_lockstep_writer"
 inline constexpr const char* kLockstepReaderProfile = "deckhand_lockstep_reader";
 inline constexpr const char* kRecorderReaderProfile = "deckhand_recorder_reader";
 inline constexpr const char* kReplayWriterProfile = "deckhand_replay_writer";
+
+// Ownership strengths on RsdCommand: every controller's base (deckhand_command_writer and
+// its variants) and the station's while a browser holds control.
+inline constexpr std::uint32_t kCommandBaseStrength = 10;
+inline constexpr std::uint32_t kCommandTakeoverStrength = 100;
+
+// true for the topics of EXCLUSIVE ownership (deckhand/RsdCommand).
+inline bool exclusive_topic(const std::string& topic) { return topic == "deckhand/RsdCommand"; }
+
+// The profile an endpoint of `topic` uses for the role profile `profile` (see the header).
+inline std::string endpoint_profile(const std::string& topic, const std::string& profile) {
+  if (!exclusive_topic(topic)) return profile;
+  if (profile == "deckhand_lockstep_writer") return "deckhand_lockstep_command_writer";
+  if (profile == "deckhand_lockstep_reader") return "deckhand_lockstep_command_reader";
+  if (profile == "deckhand_recorder_reader") return "deckhand_recorder_command_reader";
+  if (profile == "deckhand_replay_writer") return "deckhand_replay_command_writer";
+  return profile;
+}
 
 template <class T>
 struct TopicTraits;  // specialised for each IDL topic type below

@@ -5,6 +5,12 @@
 // write() takes mutexes and may block (RELIABLE writers up to max_blocking_time), so never
 // call it on a frame thread -- use PublishThread<T>. WriterEndpoint is the untyped base
 // (used by RawWriter for recorded bytes).
+//
+// Ownership (EXCLUSIVE topics: RsdCommand, topic_traits.hpp): set_ownership_strength()
+// changes the writer's strength at run time (DataWriter::set_qos; OWNERSHIP_STRENGTH is a
+// mutable policy, Fast DDS 2.9 announces it through discovery and its readers re-elect the
+// owner of each instance); unregister() tells the readers this writer no longer writes that
+// instance (the owner unregistering hands the instance to the next writer at once).
 #pragma once
 
 #include <chrono>
@@ -38,12 +44,18 @@ class WriterEndpoint {
   // Polls matched_readers() until it reaches `count` or `timeout` passes. Set-up helper.
   bool wait_for_readers(std::int32_t count, std::chrono::milliseconds timeout) const;
 
+  // false when the writer is not EXCLUSIVE or Fast DDS refuses the new QoS. Takes DDS locks.
+  bool set_ownership_strength(std::uint32_t strength);
+  std::uint32_t ownership_strength() const;
+
   const std::string& topic_name() const { return topic_; }
+  // The profile in use (for an exclusive topic, the EXCLUSIVE variant: endpoint_profile()).
   const std::string& profile() const { return profile_; }
   eprosima::fastdds::dds::DataWriter* native() const { return writer_; }
 
  protected:
   bool write_untyped(const void* sample);
+  bool unregister_untyped(const void* sample);
 
  private:
   std::shared_ptr<detail::ParticipantCore> core_;
@@ -64,6 +76,8 @@ class Writer : public WriterEndpoint {
 
   // DataWriter::write: true when accepted. May block; not for a frame thread.
   bool write(const T& sample) { return write_untyped(&sample); }
+  // DataWriter::unregister_instance of the sample's key: true when accepted.
+  bool unregister(const T& sample) { return unregister_untyped(&sample); }
 };
 
 }  // namespace deckhand::dds
