@@ -10,6 +10,8 @@ deckhand_add_test(station_web_server_test
   DEPS deckhand::station_server
   LABELS station
 )
+# The station node with the real processes (RsdCommand ownership).
+add_subdirectory(node)
 # The real-browser test (chromium + puppeteer-core; skipped with a message without them). A
 # clean-clone CI run once failed it (a display thread catching up on missed ticks drew 114
 # frames/s; a 3 s wait too short at load 10+): fixed, every wait is on a condition with 60 s.
