@@ -270,6 +270,13 @@
       writer does not match a SHARED reader nor the other way round, so every Deckhand
       profile used on RsdCommand has an EXCLUSIVE variant below (lockstep, recorder, replay);
       deckhand::dds picks it for this topic (topic_traits.hpp, endpoint_profile).
+      The reader keeps KEEP_LAST 8, not 1: Fast DDS 2.9.1 stores a received sample in the
+      history (KEEP_LAST: replacing the instance's oldest when full) before it checks
+      ownership (DataReaderImpl::on_new_cache_change_added), so with depth 1 every sample of
+      a weaker writer evicted the owner's unread newest command and was then dropped itself:
+      a reader that had not taken yet lost the owner's command (seen in
+      TwoControllers.CoreReaderTakesOnlyTheStrongerWriter...). With depth 8 a rejected sample
+      evicts nothing unless 8 of the owner's samples are unread, and then only the oldest.
     -->
     <data_writer profile_name="deckhand_command_writer">
       <topic>
@@ -298,12 +305,12 @@
     </data_writer>
     <data_reader profile_name="deckhand_command_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>16</max_samples>
+          <max_samples>128</max_samples>
           <max_instances>16</max_instances>
-          <max_samples_per_instance>1</max_samples_per_instance>
-          <allocated_samples>16</allocated_samples>
+          <max_samples_per_instance>8</max_samples_per_instance>
+          <allocated_samples>128</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <qos>

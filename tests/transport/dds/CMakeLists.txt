@@ -1,5 +1,5 @@
 # DDS transport tests. Domain ids 100..149 are theirs (one per test, see dds_test_support.hpp);
-# ownership_test.cpp uses 84..86 (of the station's 80..99: RsdCommand ownership is the station's).
+# ownership_test.cpp uses 84..86 and 89 (of the station's 80..99: RsdCommand ownership is the station's).
 deckhand_add_test(dds_slot_tests
   SOURCES sample_slot_test.cpp
   DEPS deckhand::dds

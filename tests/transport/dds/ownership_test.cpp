@@ -1,9 +1,10 @@
 // RsdCommand's EXCLUSIVE ownership (deckhand_profiles.xml, docs/dds_contract.md "Who
-// commands"), over real DDS in one process, default profile (loopback + SHM), domains 84..86:
+// commands"), over real DDS in one process, default profile (loopback + SHM), domains 84..86, 89:
 // a reader with the topic's QoS takes a vehicle's commands only from the strongest live
 // writer; lowering the owner's strength at run time (DataWriter::set_qos) hands the vehicle
 // back although the owner keeps writing; a reader with the recorder's QoS (no deadline) gets
-// the vehicle back when the owner unregisters it; a SHARED profile is refused on the topic.
+// the vehicle back when the owner unregisters it; a SHARED profile is refused on the topic;
+// the owner's unread command survives a weaker writer's later sample (reader depth 8).
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -135,6 +136,36 @@ TEST_F(TwoControllers, RecorderReaderFollowsTheOwnerAndTheUnregisteredOwnerHands
   ASSERT_TRUE(strong_->unregister(command("station", 0.0)));
   ASSERT_TRUE(eventually([&] { return run(milliseconds(20), false, take)["rsd_controller"] > 0; },
                          milliseconds(10000)));
+}
+
+}  // namespace
+namespace {
+
+// Fast DDS 2.9.1 stores a sample in the reader's history (KEEP_LAST: replacing the oldest when
+// full) before it checks ownership: with the depth 1 of the frame topics, a weaker writer's
+// sample arriving before the take evicted the owner's unread command, then was dropped
+// itself, and the reader got nothing. deckhand_command_reader keeps 8; both writers write
+// before each take here, the owner first (as a 100 Hz station and a 1 kHz controller do).
+TEST_F(TwoControllers, OwnersUnreadCommandSurvivesAWeakerWritersLaterSample) {
+  start(89);
+  ASSERT_TRUE(strong_->set_ownership_strength(kCommandTakeoverStrength));
+  Participant core(options(89, "sim_core"));
+  Reader<RsdCommand> reader(core);
+  ASSERT_TRUE(base_->wait_for_readers(1, milliseconds(10000)));
+  ASSERT_TRUE(strong_->wait_for_readers(1, milliseconds(10000)));
+  auto take = [&](RsdCommand& c) { return reader.take_next(c); };
+  ASSERT_TRUE(eventually([&] { return run(milliseconds(20), true, take)["station"] > 0; }, milliseconds(10000)));
+  std::map<std::string, int> seen;
+  const RsdCommand a = command("rsd_controller", 0.1), b = command("station", -0.1);
+  for (int i = 0; i < 150; ++i) {
+    strong_->write(b);
+    base_->write(a);
+    std::this_thread::sleep_for(milliseconds(2));
+    RsdCommand got;
+    while (reader.take_next(got)) ++seen[std::string(got.source().c_str())];
+  }
+  EXPECT_GT(seen["station"], 100) << "the owner's commands were lost";
+  EXPECT_EQ(seen["rsd_controller"], 0);
 }
 
 }  // namespace
