@@ -264,9 +264,10 @@
       the base of every controller (rsd_controller, a user's tool); the station raises its
       writer to 100 while a browser holds control (DataWriter::set_qos, mutable in Fast DDS
       2.9) and drops it to 0 and unregisters the vehicle when it lets go. Ownership passes to
-      the next writer when the owner unregisters, lowers its strength, is deleted, loses
-      liveliness (300 ms lease, a killed process) or misses the reader's deadline (20 ms at
-      sim_core: a silent owner is skipped until it writes again). Fast DDS 2.9: an EXCLUSIVE
+      the next writer when the owner unregisters, lowers its strength, is deleted, or misses
+      the reader's deadline (20 ms at sim_core and the recorder: a silent owner, e.g. a killed
+      station, is skipped until it writes again; the liveliness lease does not do it while
+      another AUTOMATIC writer lives, see deckhand_recorder_command_reader). Fast DDS 2.9: an EXCLUSIVE
       writer does not match a SHARED reader nor the other way round, so every Deckhand
       profile used on RsdCommand has an EXCLUSIVE variant below (lockstep, recorder, replay);
       deckhand::dds picks it for this topic (topic_traits.hpp, endpoint_profile).
@@ -360,7 +361,10 @@
       <times><heartbeatPeriod><nanosec>10000000</nanosec></heartbeatPeriod></times>
       <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
     </data_writer>
-    <!-- RsdCommand in lockstep: deckhand_lockstep_writer, EXCLUSIVE, base strength 10. -->
+    <!-- RsdCommand in lockstep: deckhand_lockstep_writer, EXCLUSIVE, base strength 10, and it
+         offers the 20 ms deadline the recorder's command reader requests (a lockstep step
+         slower than that only counts offered-deadline misses; sim_core's lockstep reader
+         requests none). -->
     <data_writer profile_name="deckhand_lockstep_command_writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
@@ -379,6 +383,7 @@
           <max_blocking_time><nanosec>100000000</nanosec></max_blocking_time>
         </reliability>
         <durability><kind>VOLATILE</kind></durability>
+        <deadline><period><nanosec>20000000</nanosec></period></deadline>
         <liveliness>
           <kind>AUTOMATIC</kind>
           <lease_duration><nanosec>300000000</nanosec></lease_duration>
@@ -557,7 +562,16 @@
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
-    <!-- RsdCommand at the recorder: deckhand_recorder_reader, EXCLUSIVE: it records the owner's stream, what sim_core obeys (docs/dds_contract.md; no deadline here, so an owner is left only when it unregisters, lowers its strength, leaves or loses liveliness). -->
+    <!--
+      RsdCommand at the recorder: deckhand_recorder_reader, EXCLUSIVE, with sim_core's 20 ms
+      deadline and 300 ms lease: it records the owner's stream as sim_core's reader elects it,
+      i.e. what sim_core obeys (docs/dds_contract.md). The deadline is needed: Fast DDS 2.9.1's
+      LivelinessManager asserts every AUTOMATIC writer it tracks whenever one of them is
+      asserted (LivelinessManager::assert_liveliness), so while rsd_controller writes, a killed
+      station never loses liveliness at a reader and is dropped only at the 3 s participant
+      lease; a silent owner past the deadline is skipped at once. Every command writer offers
+      20 ms (deckhand_lockstep_command_writer too, for this reader).
+    -->
     <data_reader profile_name="deckhand_recorder_command_reader">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
@@ -572,6 +586,11 @@
         <ownership><kind>EXCLUSIVE</kind></ownership>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
+        <deadline><period><nanosec>20000000</nanosec></period></deadline>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration><nanosec>300000000</nanosec></lease_duration>
+        </liveliness>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>

@@ -228,8 +228,9 @@ TEST_F(StationOwnership, StationTakesControlFromTheControllerAndReleaseHandsItBa
 
 // (3): the station holding control is killed (SIGKILL): the controller's commands are taken
 // again, by sim_core's QoS (20 ms deadline: the silent owner is skipped) and by the
-// recorder's (no deadline: the 300 ms liveliness lease). Bound 10 s for a loaded machine.
-TEST_F(StationKilledOwnership, KilledStationHandsControlBackWithinTheLivelinessLease) {
+// recorder's (the same deadline; Fast DDS 2.9.1 keeps a dead AUTOMATIC writer alive while
+// another lives, so the 300 ms lease would not). Bound 2 s for a loaded machine.
+TEST_F(StationKilledOwnership, KilledStationHandsControlBackAfterTheCommandDeadline) {
   const int port = start_system();
   ASSERT_GT(port, 0) << log_of("station", 3);
   Watch watch(domain_);
@@ -269,6 +270,10 @@ TEST_F(StationKilledOwnership, KilledStationHandsControlBackWithinTheLivelinessL
   })) << "after the kill: sim_core's QoS " << core_qos_s << " s, the recorder's " << recorder_qos_s << " s";
   std::cout << "station killed: the controller's commands taken again after " << core_qos_s
             << " s (sim_core's QoS), " << recorder_qos_s << " s (the recorder's QoS)\n";
+  // Both readers: their 20 ms deadline. 2 s leaves room for a loaded machine and stays below
+  // the 3 s participant lease (what a reader without a deadline waits for here).
+  EXPECT_LT(core_qos_s, 2.0);
+  EXPECT_LT(recorder_qos_s, 2.0);
   // And sim_core obeys it: the carriage goes forward again.
   ASSERT_TRUE(until([&] { return watch.last_vx > 0.1; }, std::chrono::seconds(20), [&] { watch.drain(); }))
       << logs();

@@ -2,8 +2,8 @@
 // commands"), over real DDS in one process, default profile (loopback + SHM), domains 84..86, 89:
 // a reader with the topic's QoS takes a vehicle's commands only from the strongest live
 // writer; lowering the owner's strength at run time (DataWriter::set_qos) hands the vehicle
-// back although the owner keeps writing; a reader with the recorder's QoS (no deadline) gets
-// the vehicle back when the owner unregisters it; a SHARED profile is refused on the topic;
+// back although the owner keeps writing; a reader with the recorder's QoS records only the
+// owner's stream and the releasing owner's vehicle goes back; a SHARED profile is refused;
 // the owner's unread command survives a weaker writer's later sample (reader depth 8).
 #include <gtest/gtest.h>
 
@@ -11,6 +11,8 @@
 #include <map>
 #include <string>
 #include <thread>
+
+#include <fastrtps/xmlparser/XMLProfileManager.h>
 
 #include "dds_test_support.hpp"
 #include "deckhand/dds/dds_error.hpp"
@@ -42,6 +44,13 @@ RsdCommand command(const char* source, double vx) {
 class TwoControllers : public DdsTest {
  protected:
   void start(std::uint32_t domain) {
+    // Several participants of one process: Fast DDS 2.9.1 can deadlock delivering liveliness
+    // (WLP) messages intraprocess between two of them (each holds its PDP mutex and waits for
+    // the other's; seen once in ~10 runs of this suite, gdb). Processes never share that path;
+    // here samples go through SHM / UDP as between processes.
+    eprosima::fastrtps::LibrarySettingsAttributes lib;
+    lib.intraprocess_delivery = eprosima::fastrtps::INTRAPROCESS_OFF;
+    eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(lib);
     base_p_ = std::make_unique<Participant>(options(domain, "rsd_controller"));
     strong_p_ = std::make_unique<Participant>(options(domain, "station"));
     base_ = std::make_unique<Writer<RsdCommand>>(*base_p_);
@@ -113,10 +122,10 @@ TEST_F(TwoControllers, CoreReaderTakesOnlyTheStrongerWriterAndLoweredStrengthHan
   EXPECT_EQ(back.count("station"), 0u) << "the lowered writer still owns the vehicle";
 }
 
-// The recorder's QoS (deckhand_recorder_command_reader: no deadline) records the owner's
-// stream; when the owner unregisters the vehicle and goes silent (the station on release),
-// the base writer's commands are recorded again.
-TEST_F(TwoControllers, RecorderReaderFollowsTheOwnerAndTheUnregisteredOwnerHandsBack) {
+// The recorder's QoS (deckhand_recorder_command_reader, with sim_core's 20 ms deadline)
+// records the owner's stream only; when the owner unregisters the vehicle and goes silent
+// (the station on release), the base writer's commands are recorded again.
+TEST_F(TwoControllers, RecorderReaderFollowsTheOwnerAndTheReleasingOwnerHandsBack) {
   start(86);
   ASSERT_TRUE(strong_->set_ownership_strength(kCommandTakeoverStrength));
   Participant rec(options(86, "recorder"));
@@ -127,15 +136,14 @@ TEST_F(TwoControllers, RecorderReaderFollowsTheOwnerAndTheUnregisteredOwnerHands
 
   ASSERT_TRUE(eventually([&] { return run(milliseconds(20), true, take)["station"] > 0; }, milliseconds(10000)));
   const auto owned = run(milliseconds(400), true, take);
+  EXPECT_GT(owned.count("station") ? owned.at("station") : 0, 20);
   EXPECT_EQ(owned.count("rsd_controller"), 0u);
-
-  // Silent without unregistering: this reader has no deadline, the owner is alive: nothing.
-  const auto silent = run(milliseconds(400), false, take);
-  EXPECT_EQ(silent.count("rsd_controller"), 0u) << "a silent live owner lost the vehicle without a deadline";
 
   ASSERT_TRUE(strong_->unregister(command("station", 0.0)));
   ASSERT_TRUE(eventually([&] { return run(milliseconds(20), false, take)["rsd_controller"] > 0; },
                          milliseconds(10000)));
+  const auto back = run(milliseconds(300), false, take);
+  EXPECT_GT(back.count("rsd_controller") ? back.at("rsd_controller") : 0, 20);
 }
 
 }  // namespace

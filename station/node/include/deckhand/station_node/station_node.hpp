@@ -9,8 +9,8 @@
 //         "station") at command_hz while a browser holds control or the emergency stop is
 //         latched, with ownership strength 100 then (rsd_controller's is 10: every reader
 //         takes the station's commands instead), 0 and the vehicle unregistered on release
-//         (control goes back to rsd_controller); a killed station loses it after the 300 ms
-//         liveliness lease (sim_core: after its 20 ms deadline); deckhand/SimControl
+//         (control goes back to rsd_controller); a killed station loses it after the
+//         readers' 20 ms deadline; deckhand/SimControl
 //         (reliable) for the instructor's commands.
 // Threads: DDS reader threads only copy the newest sample into a snapshot under a short lock
 //         and feed the scorer (every sample); a display thread sends the JSON snapshot to every
