@@ -316,6 +316,27 @@
       the carriage to a safe stop (Health DEGRADED_CONTROLLER_LOST). AUTOMATIC liveliness
       is asserted by the participant, not by the control loop: a hung loop in a live process
       shows up as deadline misses, not as lost liveliness.
+
+      EXCLUSIVE ownership (one controller at a time, docs/dds_contract.md "Who commands"):
+      every reader of the topic (sim_core, the recorder, the station, interop readers) takes,
+      per vehicle, only the samples of the strongest writer it holds alive. Strength 10 is
+      the base of every controller (rsd_controller, a user's tool); the station raises its
+      writer to 100 while a browser holds control (DataWriter::set_qos, mutable in Fast DDS
+      2.9) and drops it to 0 and unregisters the vehicle when it lets go. Ownership passes to
+      the next writer when the owner unregisters, lowers its strength, is deleted, or misses
+      the reader's deadline (20 ms at sim_core and the recorder: a silent owner, e.g. a killed
+      station, is skipped until it writes again; the liveliness lease does not do it while
+      another AUTOMATIC writer lives, see deckhand_recorder_command_reader). Fast DDS 2.9: an EXCLUSIVE
+      writer does not match a SHARED reader nor the other way round, so every Deckhand
+      profile used on RsdCommand has an EXCLUSIVE variant below (lockstep, recorder, replay);
+      deckhand::dds picks it for this topic (topic_traits.hpp, endpoint_profile).
+      The reader keeps KEEP_LAST 8, not 1: Fast DDS 2.9.1 stores a received sample in the
+      history (KEEP_LAST: replacing the instance's oldest when full) before it checks
+      ownership (DataReaderImpl::on_new_cache_change_added), so with depth 1 every sample of
+      a weaker writer evicted the owner's unread newest command and was then dropped itself:
+      a reader that had not taken yet lost the owner's command (seen in
+      TwoControllers.CoreReaderTakesOnlyTheStrongerWriter...). With depth 8 a rejected sample
+      evicts nothing unless 8 of the owner's samples are unread, and then only the oldest.
     -->
     <data_writer profile_name="deckhand_command_writer">
       <topic>
@@ -328,6 +349,8 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <ownership><kind>EXCLUSIVE</kind></ownership>
+        <ownershipStrength><value>10</value></ownershipStrength>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><nanosec>20000000</nanosec></period></deadline>
@@ -342,15 +365,16 @@
     </data_writer>
     <data_reader profile_name="deckhand_command_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>16</max_samples>
+          <max_samples>128</max_samples>
           <max_instances>16</max_instances>
-          <max_samples_per_instance>1</max_samples_per_instance>
-          <allocated_samples>16</allocated_samples>
+          <max_samples_per_instance>8</max_samples_per_instance>
+          <allocated_samples>128</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <qos>
+        <ownership><kind>EXCLUSIVE</kind></ownership>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><nanosec>20000000</nanosec></period></deadline>
@@ -396,6 +420,40 @@
       <times><heartbeatPeriod><nanosec>10000000</nanosec></heartbeatPeriod></times>
       <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
     </data_writer>
+    <!-- RsdCommand in lockstep: deckhand_lockstep_writer, EXCLUSIVE, base strength 10, and it
+         offers the 20 ms deadline the recorder's command reader requests (a lockstep step
+         slower than that only counts offered-deadline misses; sim_core's lockstep reader
+         requests none). -->
+    <data_writer profile_name="deckhand_lockstep_command_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>32</max_samples>
+          <max_instances>16</max_instances>
+          <max_samples_per_instance>2</max_samples_per_instance>
+          <allocated_samples>32</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <ownership><kind>EXCLUSIVE</kind></ownership>
+        <ownershipStrength><value>10</value></ownershipStrength>
+        <reliability>
+          <kind>RELIABLE</kind>
+          <max_blocking_time><nanosec>100000000</nanosec></max_blocking_time>
+        </reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <deadline><period><nanosec>20000000</nanosec></period></deadline>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration><nanosec>300000000</nanosec></lease_duration>
+          <announcement_period><nanosec>100000000</nanosec></announcement_period>
+        </liveliness>
+        <publishMode><kind>SYNCHRONOUS</kind></publishMode>
+      </qos>
+      <!-- Heartbeat every 10 ms so a lost sample is repaired within ~10 ms. -->
+      <times><heartbeatPeriod><nanosec>10000000</nanosec></heartbeatPeriod></times>
+      <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
+    </data_writer>
     <data_reader profile_name="deckhand_lockstep_reader">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
@@ -407,6 +465,28 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration><nanosec>300000000</nanosec></lease_duration>
+        </liveliness>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
+    </data_reader>
+    <!-- RsdCommand in lockstep: deckhand_lockstep_reader, EXCLUSIVE (see deckhand_command_writer). -->
+    <data_reader profile_name="deckhand_lockstep_command_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>32</max_samples>
+          <max_instances>16</max_instances>
+          <max_samples_per_instance>2</max_samples_per_instance>
+          <allocated_samples>32</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <ownership><kind>EXCLUSIVE</kind></ownership>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <liveliness>
@@ -541,6 +621,38 @@
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
+    <!--
+      RsdCommand at the recorder: deckhand_recorder_reader, EXCLUSIVE, with sim_core's 20 ms
+      deadline and 300 ms lease: it records the owner's stream as sim_core's reader elects it,
+      i.e. what sim_core obeys (docs/dds_contract.md). The deadline is needed: Fast DDS 2.9.1's
+      LivelinessManager asserts every AUTOMATIC writer it tracks whenever one of them is
+      asserted (LivelinessManager::assert_liveliness), so while rsd_controller writes, a killed
+      station never loses liveliness at a reader and is dropped only at the 3 s participant
+      lease; a silent owner past the deadline is skipped at once. Every command writer offers
+      20 ms (deckhand_lockstep_command_writer too, for this reader).
+    -->
+    <data_reader profile_name="deckhand_recorder_command_reader">
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>1048576</max_samples>
+          <max_instances>64</max_instances>
+          <max_samples_per_instance>16384</max_samples_per_instance>
+          <allocated_samples>256</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <ownership><kind>EXCLUSIVE</kind></ownership>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <deadline><period><nanosec>20000000</nanosec></period></deadline>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration><nanosec>300000000</nanosec></lease_duration>
+        </liveliness>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
 
     <!--
       Replay: republishes recorded bytes. Offers what every best-effort Deckhand reader
@@ -559,6 +671,32 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <deadline><period><nanosec>5000000</nanosec></period></deadline>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration><nanosec>300000000</nanosec></lease_duration>
+          <announcement_period><nanosec>100000000</nanosec></announcement_period>
+        </liveliness>
+        <publishMode><kind>SYNCHRONOUS</kind></publishMode>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+    <!-- RsdCommand replayed: deckhand_replay_writer, EXCLUSIVE, base strength 10. -->
+    <data_writer profile_name="deckhand_replay_command_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>64</max_samples>
+          <max_instances>64</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>64</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <ownership><kind>EXCLUSIVE</kind></ownership>
+        <ownershipStrength><value>10</value></ownershipStrength>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <deadline><period><nanosec>5000000</nanosec></period></deadline>
