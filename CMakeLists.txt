@@ -65,6 +65,7 @@ if(DECKHAND_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
 
+add_subdirectory(numeric)
 add_subdirectory(config)
 add_subdirectory(idl)
 add_subdirectory(realtime)
@@ -82,7 +83,7 @@ add_subdirectory(interop)
 # Layering (style.md 2): physics and tire model libraries never link the DDS transport or
 # the generated IDL types; only the process node layers do.
 deckhand_forbid_links(
-  TARGETS deckhand_tire_model deckhand_tire_io deckhand_tire_fit deckhand_sim_model
+  TARGETS deckhand_numeric deckhand_tire_model deckhand_tire_io deckhand_tire_fit deckhand_sim_model
           deckhand_sim_effects deckhand_sim_integration deckhand_sim_io deckhand_sim_batch
   FORBIDDEN deckhand_dds deckhand_idl fastrtps fastcdr)
 add_subdirectory(fuzz)

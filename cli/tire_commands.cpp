@@ -24,6 +24,7 @@
 #include "deckhand/tire_io/tire_loader.hpp"
 #include "deckhand/tire_model/curve_analysis.hpp"
 #include "deckhand/tire_model/model_registry.hpp"
+#include "deckhand/numeric/constants.hpp"
 
 namespace deckhand::cli {
 namespace {
@@ -32,7 +33,7 @@ using config::Quantity;
 using tire_model::SlipInputs;
 using tire_model::SteadyStateOptions;
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = numeric::kRadPerDeg;
 constexpr double kStepUpdateInterval_s = 1e-3;  // largest transient update step of `tire step`
 constexpr long kMaxSweepPoints = 1000000;       // rows of a sweep
 constexpr long kMaxStepRows = 1000000;          // rows of a transient step

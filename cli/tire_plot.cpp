@@ -8,10 +8,11 @@
 #include "deckhand/report/svg_plot.hpp"
 #include "deckhand/tire_model/curve_analysis.hpp"
 #include "deckhand/tire_model/model_registry.hpp"
+#include "deckhand/numeric/constants.hpp"
 
 namespace deckhand::cli {
 namespace {
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = numeric::kRadPerDeg;
 constexpr double kPlotAlphaMaxDeg = 30.0;   // slip-angle range of the plot
 constexpr int kPlotPoints = 241;
 }  // namespace

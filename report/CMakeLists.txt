@@ -6,4 +6,5 @@ deckhand_add_library(report
     src/svg_draw.cpp
     src/svg_plot.cpp
     src/html_report.cpp
+  PRIVATE_DEPS deckhand::numeric
 )

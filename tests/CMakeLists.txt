@@ -1,4 +1,5 @@
 add_subdirectory(support)
+add_subdirectory(numeric)
 add_subdirectory(config)
 add_subdirectory(idl)
 add_subdirectory(realtime)

@@ -18,7 +18,7 @@ deckhand_add_library(workbench
     src/study.cpp
     src/workflow.cpp
   PUBLIC_DEPS deckhand::config Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE_DEPS spdlog::spdlog Ceres::ceres Threads::Threads
+  PRIVATE_DEPS deckhand::numeric spdlog::spdlog Ceres::ceres Threads::Threads
 )
 
 # Reports (tables, HTML sections) on deckhand::report; separate so the core stays plot-free.

@@ -3,6 +3,7 @@
 #include <variant>
 
 #include "svg_text.hpp"
+#include "deckhand/numeric/constants.hpp"
 
 namespace deckhand::report {
 namespace detail {
@@ -369,7 +370,7 @@ FigureGeom compute_layout(const Figure& f) {
       for (const auto& l : labels) max_w = std::max(max_w, text_width(l, fs));
       const double slot = plot_w / std::max(1.0, static_cast<double>(labels.size()));
       pg.rotate_categories = max_w > slot - kGap_px;
-      constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+      constexpr double kDegToRad = numeric::kRadPerDeg;
       bottom += kTickLength_px + fs +
                 (pg.rotate_categories ? max_w * std::sin(kBarLabelRotation_deg * kDegToRad) : 0.0);
     }

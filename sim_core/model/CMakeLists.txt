@@ -7,5 +7,5 @@ deckhand_add_library(sim_model
     src/output_table.cpp
     src/state_layout.cpp
     src/helicopter_model.cpp
-  PUBLIC_DEPS deckhand::tire_model
+  PUBLIC_DEPS deckhand::tire_model deckhand::numeric
 )

@@ -4,5 +4,5 @@
 deckhand_add_library(station_bridge
   SOURCES src/browser_command.cpp src/drive_arbiter.cpp src/run_score.cpp src/state_json.cpp src/access.cpp
   PUBLIC_DEPS deckhand::idl nlohmann_json::nlohmann_json
-  PRIVATE_DEPS deckhand::config
+  PRIVATE_DEPS deckhand::config deckhand::numeric
 )

@@ -8,7 +8,7 @@ else()
 endif()
 deckhand_add_test(cyclone_interop_test
   SOURCES cyclone_listener_test.cpp
-  DEPS deckhand::child_process deckhand::dds deckhand::sim_io
+  DEPS deckhand::child_process deckhand::dds deckhand::sim_io deckhand::numeric
   LABELS dds
   TIMEOUT 180
 )

@@ -27,6 +27,7 @@
 #include "deckhand/launch/process_set.hpp"
 #include "deckhand/test_support/child_process.hpp"
 #include "deckhand/sim_core/io/csv_table.hpp"
+#include "deckhand/numeric/constants.hpp"
 
 namespace {
 
@@ -36,7 +37,7 @@ using deckhand::test_support::ChildProcess;
 using namespace std::chrono_literals;
 
 constexpr const char* kDomainId = "150";   // this test's own DDS domain
-constexpr double kPi = 3.14159265358979323846;
+using deckhand::numeric::kPi;
 constexpr double kWeightN = 9000.0 * 9.80665;  // data/vehicles: mass_kg 9000, level deck
 constexpr int kSamples = 1000;             // listener samples (1 s of the 1 kHz stream)
 constexpr int kOutputEvery = 20;           // 1 kHz frames, 50 Hz CSV rows

@@ -1,5 +1,5 @@
 # deckhand::tire_model: steady-state and transient tire models. Pure functions only:
-# depends on nothing but the standard library (no I/O, no DDS).
+# depends on nothing but the standard library and deckhand::numeric (no I/O, no DDS).
 deckhand_add_library(tire_model
   SOURCES
     src/model_registry.cpp
@@ -14,4 +14,5 @@ deckhand_add_library(tire_model
     src/vehicle_tires.cpp
     src/tire_side.cpp
     src/wheel_models.cpp
+  PUBLIC_DEPS deckhand::numeric
 )

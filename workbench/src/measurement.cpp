@@ -13,13 +13,14 @@
 #include "deckhand/config/decimal.hpp"
 #include "deckhand/config/plausible.hpp"
 #include "deckhand/config/yaml_reader.hpp"
+#include "deckhand/numeric/constants.hpp"
 
 namespace deckhand::workbench {
 
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
+using numeric::kDegPerRad;
 
 std::string locate(const std::string& file, int line, int column) {
   std::string s = file;

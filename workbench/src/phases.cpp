@@ -1,4 +1,5 @@
 #include "deckhand/workbench/phases.hpp"
+#include "deckhand/numeric/constants.hpp"
 
 #include <algorithm>
 #include <array>
@@ -10,7 +11,7 @@ namespace deckhand::workbench {
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kPi = 3.14159265358979323846;
+using numeric::kPi;
 constexpr double kFullTurnDeg = 360.0;
 
 std::vector<double> unwrap_deg(const std::vector<double>& a) {

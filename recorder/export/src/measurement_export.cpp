@@ -11,11 +11,12 @@
 #include "deckhand/sim_core/io/result_writer.hpp"
 #include "deckhand/sim_core/io/scenario_file.hpp"
 #include "deckhand/sim_core/model/planar.hpp"
+#include "deckhand/numeric/constants.hpp"
 
 namespace deckhand::record_export {
 namespace {
 
-constexpr double kDegPerRad = 180.0 / M_PI;
+using numeric::kDegPerRad;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string scenario_of(const mcap::McapReader& r, const std::string& given) {

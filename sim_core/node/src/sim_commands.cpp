@@ -1,4 +1,5 @@
 #include "deckhand/sim_core/node/sim_commands.hpp"
+#include "deckhand/numeric/constants.hpp"
 
 #include <cmath>
 
@@ -13,7 +14,7 @@ constexpr double kShipMotionScaleMax = 3.0;
 // Tail-wheel lock pin: how far from centre it may still drop in (a pin in a 10 deg slot is no pin).
 constexpr double kLockToleranceMin_deg = 0.1;
 constexpr double kLockToleranceMax_deg = 10.0;
-constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
+using numeric::kRadPerDeg;
 // A probe force sensor bias beyond this is a broken sensor, not a bias.
 constexpr double kProbeBiasMax_N = 1e5;
 

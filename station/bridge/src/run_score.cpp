@@ -3,11 +3,12 @@
 #include <cmath>
 
 #include "deckhand/config/yaml_reader.hpp"
+#include "deckhand/numeric/constants.hpp"
 
 namespace deckhand::station {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using numeric::kPi;
 }
 
 ScoringParams load_scoring_params(const std::string& path) {

@@ -18,6 +18,7 @@
 #include "deckhand/tire_io/tire_yaml.hpp"
 #include "deckhand/tire_model/brush.hpp"
 #include "deckhand/tire_model/magic_formula.hpp"
+#include "deckhand/numeric/constants.hpp"
 
 namespace {
 
@@ -25,8 +26,8 @@ using namespace deckhand;
 using tire_fit::RigData;
 using tire_fit::RigDataError;
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
+using deckhand::numeric::kPi;
+constexpr double kDegToRad = deckhand::numeric::kRadPerDeg;
 
 std::string airtrac_path() { return std::string(DECKHAND_SOURCE_DIR) + "/data/tires/airtrac_600_6.yaml"; }
 

@@ -10,12 +10,13 @@
 
 #include "deckhand/tire_model/brush.hpp"
 #include "reference_tires.hpp"
+#include "deckhand/numeric/constants.hpp"
 
 namespace deckhand::tire_model {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
+using deckhand::numeric::kPi;
+constexpr double kDeg = deckhand::numeric::kRadPerDeg;
 
 // Seahawk main-wheel tire (data/tires/seahawk_main.yaml).
 TireData seahawk_main() { return testing::reference_main_tire(); }

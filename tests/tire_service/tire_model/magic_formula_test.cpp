@@ -12,11 +12,12 @@
 #include "deckhand/tire_model/magic_formula.hpp"
 #include "deckhand/tire_model/mf_from_properties.hpp"
 #include "reference_tires.hpp"
+#include "deckhand/numeric/constants.hpp"
 
 namespace deckhand::tire_model {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using deckhand::numeric::kPi;
 constexpr double kFdStep = 1e-6;            // finite-difference step (rad, -, 1/m)
 constexpr double kFdRelTol = 1e-5;          // central difference vs closed form: O(h^2) + rounding
 constexpr double kDataSheetTol = 0.01;      // mapping reproduces data-sheet numbers to 1 %

@@ -22,11 +22,12 @@
 
 #include "deckhand/tire_io/tir_magic_formula.hpp"
 #include "deckhand/tire_model/magic_formula.hpp"
+#include "deckhand/numeric/constants.hpp"
 
 namespace deckhand::tire_model {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using deckhand::numeric::kPi;
 constexpr double kRelTol = 1e-5;   // of the sweep's peak
 
 std::string data_path(const std::string& name) { return std::string(DECKHAND_TEST_DATA_DIR) + "/" + name; }

@@ -10,11 +10,12 @@
 #include "deckhand/tire_model/curve_analysis.hpp"
 #include "deckhand/tire_model/similarity.hpp"
 #include "reference_tires.hpp"
+#include "deckhand/numeric/constants.hpp"
 
 namespace deckhand::tire_model {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using deckhand::numeric::kPi;
 constexpr double kExact = 1e-12;        // relative: same formula evaluated by a different route
 constexpr double kFiniteDiff = 1e-6;    // relative: central differences, step 1e-5, smooth curves
 constexpr double kPeakSearch = 1e-5;    // relative: golden-section peak location (flat maximum)

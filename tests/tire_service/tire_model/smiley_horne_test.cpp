@@ -9,11 +9,12 @@
 #include "deckhand/tire_model/curve_analysis.hpp"
 #include "deckhand/tire_model/smiley_horne.hpp"
 #include "reference_tires.hpp"
+#include "deckhand/numeric/constants.hpp"
 
 namespace deckhand::tire_model {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using deckhand::numeric::kPi;
 constexpr double kExact = 1e-12;      // relative: same closed form by another route
 constexpr double kFiniteDiff = 1e-6;  // relative: central differences of a piecewise-linear law away from kinks
 

@@ -10,13 +10,14 @@
 
 #include "deckhand/config/decimal.hpp"
 #include "deckhand/config/plausible.hpp"
+#include "deckhand/numeric/constants.hpp"
 
 namespace deckhand::tire_fit {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
+using numeric::kPi;
+constexpr double kDegToRad = numeric::kRadPerDeg;
 constexpr double kMaxSlipAngleRad = kPi / 2.0;   // steady-state models' domain: |alpha| <= 90 deg
 constexpr double kMinKappa = -1.0;                // locked wheel
 constexpr int kCsvSignificantDigits = 9;          // well below rig resolution, exact for sweep steps

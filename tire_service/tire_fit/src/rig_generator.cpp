@@ -1,4 +1,5 @@
 #include "deckhand/tire_fit/rig_generator.hpp"
+#include "deckhand/numeric/constants.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -8,8 +9,8 @@ namespace deckhand::tire_fit {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
+using numeric::kPi;
+constexpr double kDegToRad = numeric::kRadPerDeg;
 constexpr double kTwoPow53 = 9007199254740992.0;   // 2^53: doubles in [0, 1) from the top 53 bits
 constexpr int kUnusedLowBits = 11;                  // 64 - 53
 // Sweep end points are included when within this fraction of a step (round-off of from + i step).

@@ -4,6 +4,7 @@
 
 #include "deckhand/config/yaml_reader.hpp"
 #include "deckhand/tire_io/tire_file_error.hpp"
+#include "deckhand/numeric/constants.hpp"
 
 namespace deckhand::tire_io {
 
@@ -13,7 +14,7 @@ using config::YamlMap;
 
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
+constexpr double kDegToRad = numeric::kRadPerDeg;
 
 tire_model::TireProperties read(YamlMap& m) {
   tire_model::TireProperties p;

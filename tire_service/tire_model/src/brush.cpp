@@ -1,5 +1,6 @@
 // Brush / TreadSim steady-state model: see brush.hpp for the equations, frames and sources.
 #include "deckhand/tire_model/brush.hpp"
+#include "deckhand/numeric/require.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -25,12 +26,7 @@ constexpr double kContactLengthExponent = 0.5;
 // Analytic brush peak slip sigma = 1/theta is capped below 1 for the peak-kappa conversion.
 constexpr double kMaxPeakSigmaX = 0.999;
 
-void require_positive(double value, const char* field) {
-  if (!(value > 0.0) || !std::isfinite(value)) {
-    throw std::invalid_argument(std::string("brush model: tire property ") + field +
-                                " must be finite and > 0, got " + std::to_string(value));
-  }
-}
+void require_positive(double value, const char* field) { numeric::require_positive(value, "brush model", field); }
 
 // Load-dependent brush parameters at one normal load.
 struct PatchAtLoad {

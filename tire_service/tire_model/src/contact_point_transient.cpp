@@ -8,12 +8,14 @@
 
 #include "deckhand/tire_model/ply_steer_conicity.hpp"
 #include "deckhand/tire_model/rolling_resistance.hpp"
+#include "deckhand/numeric/constants.hpp"
+#include "deckhand/numeric/smooth.hpp"
 
 namespace deckhand::tire_model {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kHalfPi = 0.5 * kPi;
+using numeric::kHalfPi;
+using numeric::kPi;
 
 // Post-peak deflection range as a fraction of the peak deflection F_pk / C: the deflection-to-slip
 // map runs from the peak slip at d_pk to 90 deg at (1 + this) d_pk. Small, so the deflection
@@ -65,10 +67,7 @@ constexpr double kDirectionBlendSpeed_mps = 0.01;
 // when a wheel spins at standstill; the steady curves are flat sliding far before.
 constexpr double kMaxKappaEvaluated = 10.0;
 
-double smoothstep(double x) {
-  const double c = std::clamp(x, 0.0, 1.0);
-  return c * c * (3.0 - 2.0 * c);
-}
+using numeric::smoothstep;
 double sign_of(double x) { return x < 0.0 ? -1.0 : 1.0; }
 
 // C1 step from 0 (x <= -1) to 1 (x >= 1), x = a sgn(d) / switch width: the loading switch H.

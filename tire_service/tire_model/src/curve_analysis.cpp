@@ -1,4 +1,5 @@
 #include "deckhand/tire_model/curve_analysis.hpp"
+#include "deckhand/numeric/constants.hpp"
 
 #include <cmath>
 
@@ -59,7 +60,7 @@ SlipCharacteristics numeric_characteristics(const SteadyStateModel& model, doubl
   c.cornering_stiffness_N_per_rad = (fy(h) - fy(-h)) / (2 * h);
   c.slip_stiffness_N = (fx(h) - fx(-h)) / (2 * h);
   c.camber_stiffness_N_per_rad = (fy_gamma(h) - fy_gamma(-h)) / (2 * h);
-  find_peak(fy, 0.5 * M_PI * 0.999, c.peak_fy_N, c.peak_alpha_rad);
+  find_peak(fy, numeric::kHalfPi * 0.999, c.peak_fy_N, c.peak_alpha_rad);
   find_peak(fx, 1.0, c.peak_fx_N, c.peak_kappa);
   return c;
 }

@@ -1,6 +1,7 @@
 // Magic Formula 6.1 (see magic_formula.hpp for the equations' sources and sign mapping).
 // Internally everything is computed in the .tir (ISO-W) frame; evaluate() maps the result.
 #include "deckhand/tire_model/magic_formula.hpp"
+#include "deckhand/numeric/constants.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +11,7 @@
 namespace deckhand::tire_model {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using numeric::kPi;
 constexpr double kEps = 1e-6;                // epsilon of Pacejka 4.E6a (denominator guards)
 constexpr double kMaxTanAngle = kPi / 2 - 1e-9;  // clamp for tan() of the Mz equivalent angles
 constexpr double kMinLambdaMu = 1e-9;        // guard of Bt, Br divisions at mu -> 0

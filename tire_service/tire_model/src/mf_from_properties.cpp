@@ -7,11 +7,13 @@
 #include <string>
 
 #include "deckhand/tire_model/magic_formula.hpp"
+#include "deckhand/numeric/constants.hpp"
+#include "deckhand/numeric/require.hpp"
 
 namespace deckhand::tire_model {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using numeric::kPi;
 constexpr double kReFreff = 1.0 / 3.0;            // Re = R0 - rho/3
 constexpr double kMaxEpsGamma = 0.95;             // keep 1 - eps_gamma away from 0
 constexpr double kFzMaxFactor = 3.0;              // FZMAX = 3 Fz0 (range, not used by the model)
@@ -27,9 +29,7 @@ constexpr double kDiskInertiaFactor = 0.5;
 constexpr double kNoLoadSensitivityPKY2 = 2.0;
 
 void require_positive(double v, const char* what) {
-  if (!(v > 0.0) || !std::isfinite(v))
-    throw std::invalid_argument(std::string("mf_coefficients_from_properties: ") + what + " must be > 0, got " +
-                                std::to_string(v));
+  numeric::require_positive(v, "mf_coefficients_from_properties", what);
 }
 
 }  // namespace

@@ -1,5 +1,8 @@
 // Similarity Method steady-state model: see similarity.hpp for the equations and sources.
 #include "deckhand/tire_model/similarity.hpp"
+#include "deckhand/numeric/constants.hpp"
+#include "deckhand/numeric/require.hpp"
+#include "deckhand/numeric/smooth.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,18 +13,13 @@ namespace deckhand::tire_model {
 namespace similarity {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using numeric::kPi;
 constexpr double kRollingRadiusDeflectionFraction = 1.0 / 3.0;  // re = r0 - delta/3 (Pacejka 2006 sec. 9.2, typical)
 constexpr double kMaxDeflectionFraction = 0.5;                  // deflection capped at r0/2 for re
 constexpr int kPeakNewtonIterations = 60;
 constexpr double kPeakNewtonTolerance = 1e-14;
 
-void require_positive(double value, const char* field) {
-  if (!(value > 0.0) || !std::isfinite(value)) {
-    throw std::invalid_argument(std::string("similarity model: property '") + field +
-                                "' must be positive and finite, got " + std::to_string(value));
-  }
-}
+void require_positive(double value, const char* field) { numeric::require_positive(value, "similarity model", field); }
 
 double clamp_slip(double s) { return std::clamp(s, -kMaxTheoreticalSlip, kMaxTheoreticalSlip); }
 
@@ -34,10 +32,7 @@ double cornering_ratio(const Parameters& par, double fz, bool load_sensitivity) 
 }
 
 // C1-continuous rolling-direction factor: +1 / -1 beyond the blend speed, cubic in between.
-double rolling_direction(double vcx) {
-  const double x = std::clamp(vcx / kRollingBlendSpeed_mps, -1.0, 1.0);
-  return 0.5 * x * (3.0 - x * x);
-}
+double rolling_direction(double vcx) { return numeric::smooth_sign(vcx, kRollingBlendSpeed_mps); }
 
 // Slip u = B s at which C atan(u (1-E) + E atan(u)) = pi/2 (the peak), or -1 if the curve has no
 // interior peak (C <= 1 or E >= 1). Newton on a monotone function (E < 1).

@@ -1,5 +1,8 @@
 // Smiley & Horne steady-state model: see smiley_horne.hpp for the relations and their status.
 #include "deckhand/tire_model/smiley_horne.hpp"
+#include "deckhand/numeric/constants.hpp"
+#include "deckhand/numeric/require.hpp"
+#include "deckhand/numeric/smooth.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,14 +14,9 @@ namespace {
 
 using namespace smiley_horne;
 
-constexpr double kPi = 3.14159265358979323846;
+using numeric::kPi;
 
-void require_positive(double value, const char* field) {
-  if (!(value > 0.0) || !std::isfinite(value)) {
-    throw std::invalid_argument(std::string("smiley_horne model: property '") + field +
-                                "' must be positive and finite, got " + std::to_string(value));
-  }
-}
+void require_positive(double value, const char* field) { numeric::require_positive(value, "smiley_horne model", field); }
 
 void validate(const TireProperties& p) {
   require_positive(p.unloaded_radius_m, "unloaded_radius_m");
@@ -47,10 +45,7 @@ SmileyHorneDerived derive(const TireProperties& p, double fz_N) {
   return r;
 }
 
-double rolling_direction(double vcx) {
-  const double x = std::clamp(vcx / kRollingBlendSpeed_mps, -1.0, 1.0);
-  return 0.5 * x * (3.0 - x * x);
-}
+double rolling_direction(double vcx) { return numeric::smooth_sign(vcx, kRollingBlendSpeed_mps); }
 
 class SmileyHorneModel final : public SteadyStateModel {
  public:

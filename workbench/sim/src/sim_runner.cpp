@@ -16,6 +16,7 @@
 #include "deckhand/workbench/angles.hpp"
 #include "deckhand/workbench/input_smoother.hpp"
 #include "deckhand/workbench/polyline.hpp"
+#include "deckhand/numeric/constants.hpp"
 
 namespace deckhand::workbench {
 
@@ -29,7 +30,7 @@ struct SimRunner::Vehicle {
 
 namespace {
 
-constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
+using numeric::kRadPerDeg;
 
 struct Switch {
   std::string effect;

@@ -17,6 +17,7 @@
 #include "deckhand/tire_io/tire_loader.hpp"
 #include "deckhand/workbench/sim_runner.hpp"
 #include "deckhand/sim_core/io/scenario_file.hpp"
+#include "deckhand/numeric/constants.hpp"
 
 namespace deckhand::workbench {
 
@@ -24,8 +25,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegPerRad = 180.0 / kPi;
+using numeric::kPi;
+using numeric::kDegPerRad;
 constexpr double kMaxJitter = 0.9;     // keeps sample times strictly increasing
 constexpr double kSameTime_s = 1e-9;   // output and input samples closer than this are one row
 

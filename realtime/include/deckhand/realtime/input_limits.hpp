@@ -27,10 +27,11 @@
 #include <cstddef>
 
 #include "deckhand/realtime/input_guard.hpp"
+#include "deckhand/numeric/constants.hpp"
 
 namespace deckhand::realtime::limits {
 
-constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
+using numeric::kRadPerDeg;
 
 // Common
 constexpr double kSimTimeMax_s = 1.0e7;                  // about 115 days of simulation

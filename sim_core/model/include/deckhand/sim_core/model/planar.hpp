@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cmath>
+#include "deckhand/numeric/constants.hpp"
 
 namespace deckhand::sim_core {
 
@@ -29,9 +30,9 @@ inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
 // omega (about +z) cross r: velocity of a point at r on a body turning at omega.
 inline Vec2 omega_cross(double omega_radps, Vec2 r) { return {-omega_radps * r.y, omega_radps * r.x}; }
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegPerRad = 180.0 / kPi;
-constexpr double kRadPerDeg = kPi / 180.0;
+using numeric::kDegPerRad;
+using numeric::kPi;
+using numeric::kRadPerDeg;
 
 // Angle wrapped to (-180, 180] degrees.
 inline double wrap_deg(double angle_deg) {
