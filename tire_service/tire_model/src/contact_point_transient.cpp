@@ -10,6 +10,7 @@
 #include "deckhand/tire_model/rolling_resistance.hpp"
 #include "deckhand/numeric/constants.hpp"
 #include "deckhand/numeric/smooth.hpp"
+#include "deckhand/tire_model/detail/elasto_plastic.hpp"
 
 namespace deckhand::tire_model {
 namespace {
@@ -26,8 +27,10 @@ constexpr double kPostPeakDeflectionFraction = 0.1;
 constexpr double kSlidingOnsetFraction = 0.9;
 // The spin moment is elastic up to this fraction of its saturation value.
 constexpr double kSpinSlidingOnsetFraction = 0.8;
-// A deflection the friction cannot hold (load dropped) slides back with this time constant (s).
-constexpr double kOverloadRelaxationTime_s = 1e-3;
+// A deflection the friction cannot hold (load dropped) slides back with the elasto-plastic element's
+// time constant (detail/elasto_plastic.hpp, as are its ramp, loading switch and overload band).
+using elasto_plastic::kOverloadRelaxationTime_s;
+using elasto_plastic::kOverloadSmoothingFraction;
 // The relaxation tangent tan(theta) is capped at theta = 90 deg - this margin (0.5 deg).
 constexpr double kSlipAngleCapMargin_rad = 0.5 * kPi / 180.0;
 // Below this fraction of Fz0 the tire is treated as off the ground (no force).
@@ -53,9 +56,6 @@ constexpr double kMinRelaxationLength_m = 1e-4;
 constexpr double kLoadingSwitchSpeed_mps = 5e-4;
 // The same for the twist: spin rate -omega_z sgn(twist) (rad/s).
 constexpr double kTwistLoadingSwitchRate_radps = 1e-2;
-// The overload slide-back E grows quadratically over this fraction of the elasto-plastic ramp
-// width beyond the top, then linearly with the rate 1 / kOverloadRelaxationTime_s.
-constexpr double kOverloadSmoothingFraction = 0.5;
 // The relaxation speed W = |Vcx| is a C1 cubic x^2 (2 eps - |x|) / eps^2 below this speed (m/s):
 // exactly 0 at standstill (no creep), exactly |Vcx| above it.
 constexpr double kRelaxationSpeedSmoothing_mps = 5e-3;
@@ -67,26 +67,8 @@ constexpr double kDirectionBlendSpeed_mps = 0.01;
 // when a wheel spins at standstill; the steady curves are flat sliding far before.
 constexpr double kMaxKappaEvaluated = 10.0;
 
+using elasto_plastic::sign_of;
 using numeric::smoothstep;
-double sign_of(double x) { return x < 0.0 ? -1.0 : 1.0; }
-
-// C1 step from 0 (x <= -1) to 1 (x >= 1), x = a sgn(d) / switch width: the loading switch H.
-double loading_switch(double x) { return smoothstep(0.5 * (x + 1.0)); }
-
-// C1 slide-back of an overload excess = |d| - top (0 below the top): excess^2 / (2 w) for
-// excess < w, excess - w / 2 beyond; divided by the relaxation time by the caller. slope = dE/dexcess.
-double overload(double excess, double width, double& slope) {
-  if (excess <= 0.0) {
-    slope = 0.0;
-    return 0.0;
-  }
-  if (excess < width) {
-    slope = excess / width;
-    return 0.5 * excess * excess / width;
-  }
-  slope = 1.0;
-  return excess - 0.5 * width;
-}
 
 // C1 |x| that is exactly 0 at 0 and exactly |x| for |x| >= eps.
 double smooth_abs(double x, double eps) {
@@ -120,6 +102,11 @@ struct AxisCurve {
 };
 
 double capped(double tangent) { return std::clamp(tangent, -kTangentCap, kTangentCap); }
+
+// The axis' elasto-plastic element (detail/elasto_plastic.hpp).
+elasto_plastic::Element element(const AxisCurve& c) {
+  return {c.d_onset_m, c.d_top_m, c.overload_width_m, kLoadingSwitchSpeed_mps};
+}
 
 AxisCurve make_axis(Axis axis, double carcass, double stiffness, double peak_force, double peak_slip,
                     bool loaded, bool nonlinear) {
@@ -173,30 +160,6 @@ double post_peak_theta(const AxisCurve& c, double d, double& dtheta_dd) {
   return c.theta_peak + (kHalfPi - c.theta_peak) * std::max(rho, 0.0);
 }
 
-// Elasto-plastic ramp lambda(|d|) = xi^2, xi = (|d| - onset) / (top - onset) in [0, 1], and its
-// derivative: C1 at the onset, finite slope at the top so that saturation is approached
-// exponentially (a smoothstep would give a slow algebraic approach). Beyond the top it continues
-// C1 as the tangent line 2 xi - 1 (> 1: a loading slip velocity is pushed back to the top), so the
-// Jacobian has no jump there; the saturation (lambda = 1) stays at the top.
-double ramp(double abs_d, double onset, double top, double& dlambda) {
-  const double width = top - onset;
-  if (width <= 0.0) {
-    dlambda = 0.0;
-    return abs_d >= top ? 1.0 : 0.0;
-  }
-  const double x = (abs_d - onset) / width;
-  if (x <= 0.0) {
-    dlambda = 0.0;
-    return 0.0;
-  }
-  if (x >= 1.0) {
-    dlambda = 2.0 / width;
-    return 2.0 * x - 1.0;
-  }
-  dlambda = 2.0 * x / width;
-  return x * x;
-}
-
 // Result of one axis evaluation.
 struct AxisState {
   double d_m = 0.0;        // deflection (new one after a step)
@@ -210,14 +173,7 @@ struct AxisState {
 double axis_rate(const AxisCurve& c, double d, double tangent, double a, double w) {
   if (!c.loaded) return -d / kOverloadRelaxationTime_s;
   double rate = a - w * capped(tangent);
-  if (c.nonlinear) {
-    const double abs_d = std::abs(d);
-    double dl = 0.0;
-    const double lambda = ramp(abs_d, c.d_onset_m, c.d_top_m, dl);
-    if (lambda > 0.0) rate -= a * lambda * loading_switch(a * sign_of(d) / kLoadingSwitchSpeed_mps);
-    double de = 0.0;
-    rate -= sign_of(d) * overload(abs_d - c.d_top_m, c.overload_width_m, de) / kOverloadRelaxationTime_s;
-  }
+  if (c.nonlinear) elasto_plastic::add_plastic_rate(element(c), d, a, rate);
   return rate;
 }
 
@@ -409,7 +365,8 @@ class ContactPointTransientModel final : public TransientTireModel {
                        AxisState& r) const {
     double d = yn;
     if (dt > 0.0) {
-      const double h = loading_switch(an / kLoadingSwitchSpeed_mps);   // sgn(d) = sgn(y) here
+      const elasto_plastic::Element ep = element(c);
+      const double h = elasto_plastic::step_switch(ep, an);   // sgn(d) = sgn(y) here
       auto g = [&](double x, double& dg) {
         double dth = 0.0;
         const double th = post_peak_theta(c, x, dth);
@@ -419,11 +376,10 @@ class ContactPointTransientModel final : public TransientTireModel {
           rel = dtw * kTangentCap;
           drel = 0.0;
         }
-        double dl = 0.0, de = 0.0;
-        const double lambda = ramp(x, c.d_onset_m, c.d_top_m, dl);
-        const double e = overload(x - c.d_top_m, c.overload_width_m, de);
-        dg = 1.0 + drel + dt * an * h * dl + dt * de / kOverloadRelaxationTime_s;
-        return x - yn + rel + dt * an * h * lambda + dt * e / kOverloadRelaxationTime_s;
+        dg = 1.0 + drel;
+        double gx = x - yn + rel;
+        elasto_plastic::add_step_residual(ep, x, dt, dt * an * h, gx, dg);
+        return gx;
       };
       d = solve_bracketed(g, c.d_peak_m, yn, std::min(yn, c.d_top_m), c.d_top_m);
     }
@@ -551,29 +507,24 @@ class ContactPointTransientModel final : public TransientTireModel {
     const double m_sat = loaded ? p_.turn_slip.spin_moment_saturation_Nm * (mu * fz) / (mu0 * fz0) : 0.0;
     const double top = kt > 0.0 ? std::max(m_sat, 0.0) / kt : 0.0;
     const double onset = kSpinSlidingOnsetFraction * top;
-    const double overload_width = kOverloadSmoothingFraction * (top - onset);
+    const elasto_plastic::Element ep = elasto_plastic::make_element(onset, top, kTwistLoadingSwitchRate_radps);
     const double k_rel = w / std::max(p_.turn_slip.spin_relaxation_length_m, kMinRelaxationLength_m);
     const double a = -omega_z;
     auto f = [&](double t) {
-      double dl = 0.0;
-      const double lambda = ramp(std::abs(t), onset, top, dl);
       double r = a - k_rel * t;
-      if (lambda > 0.0) r -= a * lambda * loading_switch(a * sign_of(t) / kTwistLoadingSwitchRate_radps);
-      double de = 0.0;
-      r -= sign_of(t) * overload(std::abs(t) - top, overload_width, de) / kOverloadRelaxationTime_s;
+      elasto_plastic::add_plastic_rate(ep, t, a, r);
       return r;
     };
     t_new = t_n;
     if (dt > 0.0) {
       const double y = t_n + dt * a;
       const double sgn = sign_of(y), yn = std::abs(y), an = sgn * a;
-      const double h = loading_switch(an / kTwistLoadingSwitchRate_radps);
+      const double h = elasto_plastic::step_switch(ep, an);
       auto g = [&](double x, double& dg) {
-        double dl = 0.0, de = 0.0;
-        const double lambda = ramp(x, onset, top, dl);
-        const double e = overload(x - top, overload_width, de);
-        dg = 1.0 + dt * k_rel + dt * an * h * dl + dt * de / kOverloadRelaxationTime_s;
-        return x - yn + dt * k_rel * x + dt * an * h * lambda + dt * e / kOverloadRelaxationTime_s;
+        dg = 1.0 + dt * k_rel;
+        double gx = x - yn + dt * k_rel * x;
+        elasto_plastic::add_step_residual(ep, x, dt, dt * an * h, gx, dg);
+        return gx;
       };
       t_new = yn == 0.0 ? 0.0 : sgn * solve_bracketed(g, 0.0, yn, std::min(yn, top), std::max(top, yn));
     }
