@@ -18,6 +18,7 @@
 #include "cli/staged_outputs.hpp"
 #include "deckhand/config/decimal.hpp"
 #include "deckhand/report/html_report.hpp"
+#include "deckhand/tire_model/model_registry.hpp"
 #include "deckhand/workbench/json_output.hpp"
 #include "deckhand/workbench/measurement.hpp"
 #include "deckhand/workbench/model_file.hpp"
@@ -109,7 +110,8 @@ void add_model_options(CLI::App* cmd, ModelArgs& a) {
       ->check(effect_switches());
   cmd->add_option("--effect-param", a.effect_params, "Effect parameter, e.g. castor_friction.torque_Nm=120");
   cmd->add_option("--effect-channel", a.effect_channels, "Channel of a measurement effect, e.g. sensor_bias=probe_fy_N");
-  cmd->add_option("--tire-model", a.tire_model, "Model tire on every wheel: mf, similarity, smiley_horne, brush");
+  cmd->add_option("--tire-model", a.tire_model, "Model tire on every wheel: " + tire_model::steady_state_model_list())
+      ->check(CLI::IsMember(tire_model::steady_state_model_names()));
   cmd->add_flag("--no-transient", a.steady, "Steady-state tires in the model");
   cmd->add_option("--rtol", a.rtol, "CVODE relative tolerance of the model runs")
       ->check(plausible(config::Quantity::kTolerance));
@@ -554,7 +556,9 @@ void add_workbench_commands(CLI::App& app) {
         ->check(effect_switches());
     cmd->add_option("--effect-param", a->effect_params, "Truth effect parameter, e.g. castor_friction.torque_Nm=300");
     cmd->add_option("--effect-channel", a->effect_channels, "Channel of a truth measurement effect, e.g. sensor_delay=heading_deg");
-    cmd->add_option("--truth-tire", a->truth_tire, "Truth tire model on every wheel (e.g. brush)");
+    cmd->add_option("--truth-tire", a->truth_tire,
+                    "Truth tire model on every wheel: " + tire_model::steady_state_model_list())
+        ->check(CLI::IsMember(tire_model::steady_state_model_names()));
     a->truth_deck_mu_option =
         cmd->add_option("--truth-deck-mu", a->truth_deck_mu, "Real deck friction (the sidecar keeps the scenario's)")
             ->check(plausible_positive(config::Quantity::kFriction));

@@ -212,6 +212,32 @@ TEST(ModelFile, RoundTripsEffectsParametersChannelsAndDeckMu) {
   fs::remove(p);
 }
 
+// Tire model names come from the tire model registry and are checked when the file is read, with
+// an error naming the file, the line and the key.
+TEST(ModelFile, UnknownTireModelIsRefusedAtLoadNamingFileAndKey) {
+  const fs::path p = fs::temp_directory_path() / "deckhand_model_file_bad_tire.yaml";
+  {
+    std::ofstream out(p);
+    out << "tires:\n  model: pacejka89\n";
+  }
+  try {
+    wb::read_model_file(p.string());
+    ADD_FAILURE() << "unknown tire model accepted";
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(p.string()), std::string::npos) << what;
+    EXPECT_NE(what.find("model"), std::string::npos) << what;
+    EXPECT_NE(what.find("pacejka89"), std::string::npos) << what;
+    EXPECT_NE(what.find("smiley_horne"), std::string::npos) << what;   // the known names, from the registry
+  }
+  {
+    std::ofstream out(p);
+    out << "tires:\n  model: brush\n";
+  }
+  EXPECT_EQ(wb::read_model_file(p.string()).runner.tire_model.value_or(""), "brush");
+  fs::remove(p);
+}
+
 TEST(SimRunner, NoisyClawInputsAreSmoothedSoThatAPerfectModelReachesTheNoiseFloor) {
   // The claw position logged with 0.2 mm of noise (the truth had the clean path). Driven by
   // the raw samples, the claw damper turns the noise into kN of probe force; smoothed with

@@ -251,14 +251,9 @@ Scenario load_scenario_file(const std::string& path) {
     sc.tire_main = t.string_or("main", sc.tire_main);
     sc.tire_tail = t.string_or("tail", sc.tire_tail);
     // Tire model names from the registry, checked here so that the error names the line.
-    const std::vector<std::string> known = tire_model::steady_state_model_names();
     for (const auto& [key, name] : {std::pair<const char*, const std::string*>{"main", &sc.tire_main},
                                     std::pair<const char*, const std::string*>{"tail", &sc.tire_tail}}) {
-      if (std::find(known.begin(), known.end(), *name) == known.end()) {
-        std::string list;
-        for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-        t.fail(key, "unknown tire model '" + *name + "' (known: " + list + ")");
-      }
+      if (!tire_model::is_steady_state_model(*name)) t.fail(key, tire_model::unknown_model_message(*name));
     }
     sc.transient = t.boolean_or("transient", sc.transient);
     t.finish();

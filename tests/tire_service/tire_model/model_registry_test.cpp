@@ -45,6 +45,18 @@ TEST(ModelRegistry, UnknownNameListsTheKnownModels) {
   }
 }
 
+TEST(ModelRegistry, NameCheckAndListAgreeWithTheRegisteredNames) {
+  std::string list;
+  for (const auto& name : steady_state_model_names()) {
+    EXPECT_TRUE(is_steady_state_model(name)) << name;
+    list += (list.empty() ? "" : ", ") + name;
+  }
+  EXPECT_EQ(steady_state_model_list(), list);
+  EXPECT_FALSE(is_steady_state_model("pacejka89"));
+  EXPECT_FALSE(is_steady_state_model(""));
+  EXPECT_EQ(unknown_model_message("x"), "unknown tire model 'x' (known: " + list + ")");
+}
+
 TEST(ModelRegistry, TransientModelWrapsTheGivenSteadyModel) {
   const auto steady = make_steady_state_model("similarity", main_tire());
   const auto transient = make_transient_model(*steady, main_tire());

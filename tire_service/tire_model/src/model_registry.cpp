@@ -32,13 +32,28 @@ std::vector<std::string> steady_state_model_names() {
   return names;
 }
 
+std::string steady_state_model_list() {
+  std::string known;
+  for (const auto& r : kSteadyStateModels) known += std::string(known.empty() ? "" : ", ") + r.name;
+  return known;
+}
+
+std::string unknown_model_message(std::string_view name) {
+  return "unknown tire model '" + std::string(name) + "' (known: " + steady_state_model_list() + ")";
+}
+
+bool is_steady_state_model(std::string_view name) {
+  for (const auto& r : kSteadyStateModels) {
+    if (name == r.name) return true;
+  }
+  return false;
+}
+
 std::unique_ptr<SteadyStateModel> make_steady_state_model(std::string_view name, const TireData& data) {
   for (const auto& r : kSteadyStateModels) {
     if (name == r.name) return r.make(data);
   }
-  std::string known;
-  for (const auto& r : kSteadyStateModels) known += std::string(known.empty() ? "" : ", ") + r.name;
-  throw std::invalid_argument("unknown tire model '" + std::string(name) + "' (known: " + known + ")");
+  throw std::invalid_argument(unknown_model_message(name));
 }
 
 std::unique_ptr<TransientTireModel> make_transient_model(const SteadyStateModel& steady,

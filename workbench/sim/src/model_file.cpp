@@ -9,6 +9,7 @@
 
 #include "deckhand/config/yaml_reader.hpp"
 #include "deckhand/sim_core/effects/switch_spec.hpp"
+#include "deckhand/tire_model/model_registry.hpp"
 
 namespace deckhand::workbench {
 
@@ -41,7 +42,12 @@ ModelFile read(YamlMap& top) {
   if (top.has("deck_mu")) mf.setup.deck_mu = top.number("deck_mu", Quantity::kFriction, Range::positive());
   if (top.has("tires")) {
     YamlMap t = top.map("tires");
-    if (t.has("model")) mf.runner.tire_model = t.string("model");
+    if (t.has("model")) {
+      const std::string name = t.string("model");
+      // Names from the tire model registry, checked at load so that the error names the line.
+      if (!tire_model::is_steady_state_model(name)) t.fail("model", tire_model::unknown_model_message(name));
+      mf.runner.tire_model = name;
+    }
     mf.runner.transient = t.boolean_or("transient", mf.runner.transient);
     t.finish();
   }

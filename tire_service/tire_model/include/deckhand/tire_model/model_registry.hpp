@@ -15,6 +15,11 @@ namespace deckhand::tire_model {
 
 // Names of the registered steady-state models ("mf", "similarity", "smiley_horne", "brush").
 std::vector<std::string> steady_state_model_names();
+// The same names as one text, "mf, similarity, smiley_horne, brush" (for messages and help).
+std::string steady_state_model_list();
+// The error of an unknown name: "unknown tire model '<name>' (known: <list>)".
+std::string unknown_model_message(std::string_view name);
+bool is_steady_state_model(std::string_view name);
 
 // Throws std::invalid_argument naming the model and the known names if unknown.
 std::unique_ptr<SteadyStateModel> make_steady_state_model(std::string_view name, const TireData& data);

@@ -40,10 +40,14 @@ struct CastorFrictionConfig {
   double creep_rate_radps = 0.0;             // w_c
 };
 
+// The switches and parameters owned by an effect (tire switches, deck_motion, static camber,
+// castor friction) are set by EffectSet::configure from the effects catalogue, on or off, for
+// every run: the default model is each effect's default_on() in its own file
+// (sim_core/effects/src/<name>.cpp), and the initial values here are not a second statement of it.
 struct ModelConfig {
-  tire_model::TransientOptions tire;     // tire switches (load sensitivity, relaxation, ...)
-  bool transient = true;                 // false: steady-state tires at the kinematic slips
-  bool deck_motion = true;               // false: deck roll / pitch / acceleration inputs ignored
+  tire_model::TransientOptions tire;     // tire switches (load sensitivity, relaxation, ...): effects
+  bool transient = true;                 // false: steady-state tires at the kinematic slips (scenario / run option)
+  bool deck_motion = true;               // false: deck roll / pitch / acceleration inputs ignored: effect deck_motion
   double main_static_camber_rad = 0.0;   // main wheels, tops inward (> 0)
   CastorFrictionConfig castor_friction;  // off unless the castor_friction effect is on
   tire_model::TireData main_tire;        // data the tire models are built from
