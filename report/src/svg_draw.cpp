@@ -209,25 +209,54 @@ void draw_value_label(Svg& svg, double x, double y_end, double value, bool up, d
   svg.text(x, up ? y_end - 3.0 : y_end + small + 1.0, t, "middle", small, kTickTextColour);
 }
 
+// Left edge of bar s of category c in a grouped bar panel (slot_px per category, bar_w per bar).
+double bar_left(const Mapper& m, std::size_t c, std::size_t s, double slot_px, double bar_w) {
+  return m.x(static_cast<double>(c)) + slot_px * (1.0 - kBarGroupFraction) * 0.5 + bar_w * static_cast<double>(s);
+}
+
+// Frame, grid and clip of a panel; the mapper from data to pixels.
+Mapper open_panel(Svg& svg, const PanelGeom& pg, bool vertical_grid) {
+  const auto& L = pg.pub;
+  const Mapper m{L.left_px, L.top_px, L.width_px, L.height_px, pg.xr, pg.yr};
+  draw_frame_and_grid(svg, pg, m, vertical_grid);
+  open_clip(svg, L);
+  return m;
+}
+
+// Horizontal reference lines across the plot area (inside the clip).
+void draw_horizontal_lines(Svg& svg, const std::vector<ReferenceLine>& lines, const Mapper& m, const PanelLayout& L) {
+  for (const auto& r : lines) {
+    const double y = m.y(r.value);
+    svg.line(L.left_px, y, L.left_px + L.width_px, y, r.colour, 1.2, dash_array(r.style));
+  }
+}
+
+// Labels of horizontal reference lines at the right end (outside the clip so they are never cut;
+// a line outside the plot area gets none).
+void draw_horizontal_line_labels(Svg& svg, const std::vector<ReferenceLine>& lines, const Mapper& m,
+                                 const PanelLayout& L, double fs) {
+  for (const auto& r : lines) {
+    if (r.label.empty()) continue;
+    const double y = m.y(r.value);
+    if (y < L.top_px || y > L.top_px + L.height_px) continue;
+    svg.text(L.left_px + L.width_px - 3.0, y - 3.0, r.label, "end", fs * kSmallTextFactor, r.colour.c_str(),
+             kHalo);
+  }
+}
+
 }  // namespace
 
 void draw_line_panel(Svg& svg, const LinePanel& p, const PanelGeom& pg, double cell_left,
                      double fs) {
   const auto& L = pg.pub;
-  const Mapper m{L.left_px, L.top_px, L.width_px, L.height_px, pg.xr, pg.yr};
-  draw_frame_and_grid(svg, pg, m, true);
-
-  open_clip(svg, L);
+  const Mapper m = open_panel(svg, pg, true);
   for (const auto& b : p.shaded) {
     const double x0 = m.x(std::min(b.x0, b.x1));
     const double x1 = m.x(std::max(b.x0, b.x1));
     svg.rect(x0, L.top_px, x1 - x0, L.height_px, b.colour,
              "fill-opacity=\"" + px(b.opacity) + "\"");
   }
-  for (const auto& r : p.horizontal_lines) {
-    const double y = m.y(r.value);
-    svg.line(L.left_px, y, L.left_px + L.width_px, y, r.colour, 1.2, dash_array(r.style));
-  }
+  draw_horizontal_lines(svg, p.horizontal_lines, m, L);
   for (const auto& r : p.vertical_lines) {
     const double x = m.x(r.value);
     svg.line(x, L.top_px, x, L.top_px + L.height_px, r.colour, 1.2, dash_array(r.style));
@@ -278,13 +307,7 @@ void draw_line_panel(Svg& svg, const LinePanel& p, const PanelGeom& pg, double c
     const double x0 = std::clamp(m.x(std::min(b.x0, b.x1)), L.left_px, L.left_px + L.width_px);
     svg.text(x0 + 3.0, L.top_px + small + 2.0, b.label, "start", small, kTextColour, kHalo);
   }
-  for (const auto& r : p.horizontal_lines) {
-    if (r.label.empty()) continue;
-    const double y = m.y(r.value);
-    if (y < L.top_px || y > L.top_px + L.height_px) continue;
-    svg.text(L.left_px + L.width_px - 3.0, y - 3.0, r.label, "end", small, r.colour.c_str(),
-             kHalo);
-  }
+  draw_horizontal_line_labels(svg, p.horizontal_lines, m, L, fs);
   for (const auto& r : p.vertical_lines) {
     if (r.label.empty()) continue;
     const double x = m.x(r.value);
@@ -305,9 +328,7 @@ void draw_line_panel(Svg& svg, const LinePanel& p, const PanelGeom& pg, double c
 void draw_bar_panel(Svg& svg, const BarPanel& p, const PanelGeom& pg, double cell_left,
                     double fs) {
   const auto& L = pg.pub;
-  const Mapper m{L.left_px, L.top_px, L.width_px, L.height_px, pg.xr, pg.yr};
-  draw_frame_and_grid(svg, pg, m, false);
-  open_clip(svg, L);
+  const Mapper m = open_panel(svg, pg, false);
   const std::size_t ns = std::max<std::size_t>(1, p.series.size());
   const double slot_px = m.x(1.0) - m.x(0.0);
   const double bar_w = slot_px * kBarGroupFraction / static_cast<double>(ns);
@@ -319,17 +340,13 @@ void draw_bar_panel(Svg& svg, const BarPanel& p, const PanelGeom& pg, double cel
     for (std::size_t c = 0; c < p.categories.size() && c < bs.values.size(); ++c) {
       const double v = bs.values[c];
       if (!std::isfinite(v)) continue;
-      const double x = m.x(static_cast<double>(c)) + slot_px * (1.0 - kBarGroupFraction) * 0.5 +
-                       bar_w * static_cast<double>(s);
+      const double x = bar_left(m, c, s, slot_px, bar_w);
       const double yv = m.y(v);
       svg.rect(x, std::min(yv, y_zero), bar_w, std::fabs(yv - y_zero), colour);
     }
     svg.out() += "</g>\n";
   }
-  for (const auto& r : p.horizontal_lines) {
-    const double y = m.y(r.value);
-    svg.line(L.left_px, y, L.left_px + L.width_px, y, r.colour, 1.2, dash_array(r.style));
-  }
+  draw_horizontal_lines(svg, p.horizontal_lines, m, L);
   svg.line(L.left_px, y_zero, L.left_px + L.width_px, y_zero, "#333333", 1.0);
   svg.out() += "</svg>\n";
   if (p.show_values) {
@@ -337,18 +354,12 @@ void draw_bar_panel(Svg& svg, const BarPanel& p, const PanelGeom& pg, double cel
       for (std::size_t c = 0; c < p.categories.size() && c < p.series[s].values.size(); ++c) {
         const double v = p.series[s].values[c];
         if (!std::isfinite(v)) continue;
-        const double x = m.x(static_cast<double>(c)) +
-                         slot_px * (1.0 - kBarGroupFraction) * 0.5 +
-                         bar_w * (static_cast<double>(s) + 0.5);
+        const double x = bar_left(m, c, s, slot_px, bar_w) + 0.5 * bar_w;
         draw_value_label(svg, x, m.y(v), v, v >= 0.0, fs, false);
       }
     }
   }
-  for (const auto& r : p.horizontal_lines) {
-    if (r.label.empty()) continue;
-    svg.text(L.left_px + L.width_px - 3.0, m.y(r.value) - 3.0, r.label, "end",
-             fs * kSmallTextFactor, r.colour.c_str(), kHalo);
-  }
+  draw_horizontal_line_labels(svg, p.horizontal_lines, m, L, fs);
   draw_frame_border(svg, pg);
   draw_y_axis(svg, pg, m, p.y_axis, cell_left, fs);
   draw_category_labels(svg, pg, m, p.categories, fs);
@@ -360,9 +371,7 @@ void draw_bar_panel(Svg& svg, const BarPanel& p, const PanelGeom& pg, double cel
 void draw_waterfall_panel(Svg& svg, const WaterfallPanel& p, const PanelGeom& pg,
                           double cell_left, double fs) {
   const auto& L = pg.pub;
-  const Mapper m{L.left_px, L.top_px, L.width_px, L.height_px, pg.xr, pg.yr};
-  draw_frame_and_grid(svg, pg, m, false);
-  open_clip(svg, L);
+  const Mapper m = open_panel(svg, pg, false);
   const auto bars = waterfall_bars(p);
   const double slot_px = m.x(1.0) - m.x(0.0);
   const double bar_w = slot_px * kBarGroupFraction;

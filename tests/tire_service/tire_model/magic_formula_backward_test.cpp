@@ -15,6 +15,7 @@
 #include "deckhand/tire_model/model_registry.hpp"
 #include "deckhand/tire_model/tire_side.hpp"
 #include "reference_tires.hpp"
+#include "slip_grid.hpp"
 
 namespace deckhand::tire_model {
 namespace {
@@ -43,31 +44,21 @@ TEST(MagicFormulaBackward, RollingBackwardIsTheOtherSideTireTurnedRound) {
   const auto turned = make_magic_formula_model(on_other_side(tire));
   const double fz0 = tire.mf.FNOMIN, r0 = tire.mf.UNLOADED_RADIUS;
   double worst = 0.0;
-  for (bool turn_slip : {false, true}) {
-    SteadyStateOptions o;
-    o.turn_slip = turn_slip;
-    for (double load : {0.6, 1.3})
-      for (double kappa : {0.0, 0.05, -0.1})
-        for (double alpha : {0.0, 0.03, -0.12, 0.4})
-          for (double gamma : {0.0, 0.03, -0.05})
-            for (double phi : {0.0, 0.3}) {
-              SlipInputs in = operating_point(load * fz0, -1.0);
-              in.kappa = kappa;
-              in.alpha_rad = alpha;
-              in.gamma_rad = gamma;
-              in.phi_per_m = phi;
-              const ForceMoment b = back->evaluate(in, o);
-              SlipInputs fwd = operating_point(load * fz0, 1.0);
-              fwd.kappa = -kappa;
-              fwd.alpha_rad = -alpha;
-              fwd.gamma_rad = -gamma;
-              fwd.phi_per_m = -phi;
-              const ForceMoment f = turned->evaluate(fwd, o);
-              const double fz = load * fz0;
-              worst = std::max({worst, std::abs(b.fx_N + f.fx_N) / fz, std::abs(b.fy_N + f.fy_N) / fz,
-                                std::abs(b.mz_Nm - f.mz_Nm) / (fz * r0)});
-            }
-  }
+  testing::for_each_slip_grid_point(fz0, [&](const SteadyStateOptions& o, SlipInputs in) {
+    in.mu = 1.0;
+    in.vcx_mps = -1.0;
+    const ForceMoment b = back->evaluate(in, o);
+    SlipInputs fwd = in;
+    fwd.vcx_mps = 1.0;
+    fwd.kappa = -in.kappa;
+    fwd.alpha_rad = -in.alpha_rad;
+    fwd.gamma_rad = -in.gamma_rad;
+    fwd.phi_per_m = -in.phi_per_m;
+    const ForceMoment f = turned->evaluate(fwd, o);
+    const double fz = in.fz_N;
+    worst = std::max({worst, std::abs(b.fx_N + f.fx_N) / fz, std::abs(b.fy_N + f.fy_N) / fz,
+                      std::abs(b.mz_Nm - f.mz_Nm) / (fz * r0)});
+  });
   EXPECT_LT(worst, kRoundingTol);
 }
 

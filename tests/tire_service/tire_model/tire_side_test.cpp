@@ -16,6 +16,7 @@
 #include "deckhand/tire_model/tire_side.hpp"
 #include "deckhand/tire_model/wheel_models.hpp"
 #include "reference_tires.hpp"
+#include "slip_grid.hpp"
 
 namespace deckhand::tire_model {
 namespace {
@@ -37,31 +38,17 @@ TireData with_mf(const MagicFormulaCoefficients& mf) {
 double mirror_violation(const SteadyStateModel& left, const SteadyStateModel& right, double r0) {
   double worst = 0.0;
   const double fz0 = left.nominal_load_N();
-  for (bool turn_slip : {false, true}) {
-    SteadyStateOptions o;
-    o.turn_slip = turn_slip;
-    for (double load : {0.6, 1.3})
-      for (double kappa : {0.0, 0.05, -0.1})
-        for (double alpha : {0.0, 0.03, -0.12, 0.4})
-          for (double gamma : {0.0, 0.03, -0.05})
-            for (double phi : {0.0, 0.3}) {
-              SlipInputs in;
-              in.fz_N = load * fz0;
-              in.mu = 0.9;
-              in.kappa = kappa;
-              in.alpha_rad = alpha;
-              in.gamma_rad = gamma;
-              in.phi_per_m = phi;
-              const ForceMoment l = left.evaluate(in, o);
-              in.alpha_rad = -alpha;
-              in.gamma_rad = -gamma;
-              in.phi_per_m = -phi;
-              const ForceMoment r = right.evaluate(in, o);
-              const double fz = load * fz0;
-              worst = std::max({worst, std::abs(r.fx_N - l.fx_N) / fz, std::abs(r.fy_N + l.fy_N) / fz,
-                                std::abs(r.mz_Nm + l.mz_Nm) / (fz * r0)});
-            }
-  }
+  testing::for_each_slip_grid_point(fz0, [&](const SteadyStateOptions& o, SlipInputs in) {
+    in.mu = 0.9;
+    const ForceMoment l = left.evaluate(in, o);
+    in.alpha_rad = -in.alpha_rad;
+    in.gamma_rad = -in.gamma_rad;
+    in.phi_per_m = -in.phi_per_m;
+    const ForceMoment r = right.evaluate(in, o);
+    const double fz = in.fz_N;
+    worst = std::max({worst, std::abs(r.fx_N - l.fx_N) / fz, std::abs(r.fy_N + l.fy_N) / fz,
+                      std::abs(r.mz_Nm + l.mz_Nm) / (fz * r0)});
+  });
   return worst;
 }
 
