@@ -30,6 +30,13 @@ std::uint64_t published_since(std::uint32_t first_recorded, std::uint64_t publis
   return published - (first_recorded - 1);
 }
 
+// The recorder's reader has matched the publisher: the writer's side (wait_for_readers), then
+// time for the reader's side of the match.
+void wait_until_matched(StatePublisher& pub) {
+  ASSERT_TRUE(pub.wait_for_readers(1));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+}
+
 // A pause leaves exactly one hole in the recorded sequence numbers, as long as the number of
 // samples the recorder says it discarded while paused, and nothing else is missing.
 void expect_one_paused_hole(const std::vector<std::uint32_t>& seq, std::uint64_t published_total,
@@ -53,8 +60,7 @@ void expect_one_paused_hole(const std::vector<std::uint32_t>& seq, std::uint64_t
 TEST_F(RecorderSystemTest, PauseBySigusr2RecordsNothingWhilePausedAndCountsTheGapAsPaused) {
   StatePublisher pub(domain_);
   const pid_t rec = start_recorder("record", path("rec.mcap"), {"--topics", "VehicleState"});
-  ASSERT_TRUE(pub.wait_for_readers(1));
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the reader's side of the match
+  ASSERT_NO_FATAL_FAILURE(wait_until_matched(pub));
   constexpr std::uint64_t kN = 2000;
   const std::uint64_t sent = pub.publish(kN, kRate_Hz, [&](std::uint64_t k) {
     if (k == 500 || k == 1500) set_.signal(rec, SIGUSR2);  // pause for 1 s, then resume
@@ -69,8 +75,7 @@ TEST_F(RecorderSystemTest, PauseBySimControlRecordsNothingWhilePausedAndIgnoresT
   StatePublisher pub(domain_);
   dds::Writer<msg::SimControl> control(pub.participant());
   const pid_t rec = start_recorder("record", path("rec.mcap"), {"--topics", "VehicleState"});
-  ASSERT_TRUE(pub.wait_for_readers(1));
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the reader's side of the match
+  ASSERT_NO_FATAL_FAILURE(wait_until_matched(pub));
   ASSERT_TRUE(control.wait_for_readers(1, std::chrono::seconds(20)));  // the recorder's SimControl listener
   msg::SimControl c;
   c.vehicle_id(0);
@@ -105,8 +110,7 @@ TEST_F(RecorderSystemTest, EventMarkWritesExactlyTheLastWindowOfSamples) {
   constexpr double kWindow_s = 0.5;
   StatePublisher pub(domain_);
   const pid_t rec = start_recorder("record", path("rec.mcap"), {"--topics", "VehicleState", "--event-window", "0.5"});
-  ASSERT_TRUE(pub.wait_for_readers(1));
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the reader's side of the match
+  ASSERT_NO_FATAL_FAILURE(wait_until_matched(pub));
   constexpr std::uint64_t kN = 1500;
   ASSERT_EQ(pub.publish(kN, kRate_Hz), kN);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the window ends at the newest sample, not the mark
@@ -168,8 +172,7 @@ void expect_split_files_hold_every_sample_once(const std::filesystem::path& dir,
 TEST_F(RecorderSystemTest, RotationByDurationGivesFilesThatEachOpenAndTogetherHoldEverySampleOnce) {
   StatePublisher pub(domain_);
   const pid_t rec = start_recorder("record", path("rec.mcap"), {"--topics", "VehicleState", "--split-duration", "0.4"});
-  ASSERT_TRUE(pub.wait_for_readers(1));
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the reader's side of the match
+  ASSERT_NO_FATAL_FAILURE(wait_until_matched(pub));
   constexpr std::uint64_t kN = 1500;
   ASSERT_EQ(pub.publish(kN, kRate_Hz), kN);
   const std::string report = stop_recorder(rec, "record");
@@ -183,8 +186,7 @@ TEST_F(RecorderSystemTest, RotationBySizeGivesFilesThatEachOpenAndTogetherHoldEv
   const pid_t rec = start_recorder("record", path("rec.mcap"),
                                    {"--topics", "VehicleState", "--split-size", "0.1", "--compression", "none",
                                     "--chunk-size", "16384"});
-  ASSERT_TRUE(pub.wait_for_readers(1));
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the reader's side of the match
+  ASSERT_NO_FATAL_FAILURE(wait_until_matched(pub));
   constexpr std::uint64_t kN = 1500;
   ASSERT_EQ(pub.publish(kN, kRate_Hz), kN);
   const std::string report = stop_recorder(rec, "record");

@@ -60,6 +60,47 @@ void expect_same(const Csv& csv, const OutputTable& t, double rel_tol, std::size
   }
 }
 
+// Copies the text file `from` to `to` line by line through `edit` (which may change the line and
+// returns true if it did); true if at least one line was changed.
+template <class Edit>
+bool rewrite_lines(const std::string& from, const std::string& to, Edit edit) {
+  std::ifstream in(from);
+  std::ofstream out(to);
+  std::string line;
+  bool replaced = false;
+  while (std::getline(in, line)) {
+    replaced = edit(line) || replaced;
+    out << line << "\n";
+  }
+  return replaced;
+}
+
+// An instructor's SimControl writer: numbered commands for vehicle 1.
+class SimControlSender {
+ public:
+  explicit SimControlSender(const std::string& name) : participant_(options(name)), writer_(participant_) {}
+  bool wait_for_core() { return writer_.wait_for_readers(1, std::chrono::seconds(20)); }
+  bool send(msg::SimCommand c, const std::string& arg = "", double value = 0.0) {
+    msg::SimControl m;
+    m.vehicle_id(1);
+    m.sequence_number(++seq_);
+    m.command(c);
+    m.argument(arg);
+    m.value(value);
+    return writer_.write(m);
+  }
+
+ private:
+  static dds::ParticipantOptions options(const std::string& name) {
+    dds::ParticipantOptions po;
+    po.name = name;
+    return po;
+  }
+  dds::Participant participant_;
+  dds::Writer<msg::SimControl> writer_;
+  std::uint64_t seq_ = 0;
+};
+
 class DistributedCore : public testing::SystemTest {
  protected:
   void lockstep_equals_batch_frame(const std::string& name) {
@@ -223,38 +264,19 @@ TEST_F(DistributedCore, SimControlLoadsAScenarioSetsTheDeckAndInjectsATireFaultE
   const fs::path dir = path("scenarios");
   fs::create_directories(dir);
   fs::copy_file(scenario("case3_straighten"), dir / "dry.yaml");
-  {
-    // the same scenario written with the wet deck: the reference
-    std::ifstream in(scenario("case3_straighten"));
-    std::ofstream out(dir / "wet.yaml");
-    std::string line;
-    bool replaced = false;
-    while (std::getline(in, line)) {
-      if (line.rfind("deck_mu:", 0) == 0) {
-        line = "deck_mu: 0.3";
-        replaced = true;
-      }
-      out << line << "\n";
-    }
-    ASSERT_TRUE(replaced);
-  }
+  // the same scenario written with the wet deck: the reference
+  ASSERT_TRUE(rewrite_lines(scenario("case3_straighten"), (dir / "wet.yaml").string(), [](std::string& line) {
+    if (line.rfind("deck_mu:", 0) != 0) return false;
+    line = "deck_mu: 0.3";
+    return true;
+  }));
   start("tire_service", {"--scenario", scenario("case1_lateral"), "--lockstep", "--quiet"});
   const pid_t core = start("sim_core", {scenario("case1_lateral"), "--mode", "lockstep", "--paused", "--quiet",
                                         "--scenario-dir", dir.string(), "--out", path("session.csv")});
-  dds::ParticipantOptions po;
-  po.name = "instructor";
-  dds::Participant p(po);
-  dds::Writer<msg::SimControl> ctl(p);
-  ASSERT_TRUE(ctl.wait_for_readers(1, std::chrono::seconds(20)));
-  std::uint64_t seq = 0;
-  auto send = [&](msg::SimCommand c, const std::string& arg = "", double value = 0.0) {
-    msg::SimControl m;
-    m.vehicle_id(1);
-    m.sequence_number(++seq);
-    m.command(c);
-    m.argument(arg);
-    m.value(value);
-    ASSERT_TRUE(ctl.write(m));
+  SimControlSender ctl("instructor");
+  ASSERT_TRUE(ctl.wait_for_core());
+  const auto send = [&](msg::SimCommand c, const std::string& arg = "", double value = 0.0) {
+    ASSERT_TRUE(ctl.send(c, arg, value)) << "SimControl write failed";
   };
   send(msg::SimCommand::SET_PARAMETER, "deck_friction", 0.3);   // unknown: refused
   send(msg::SimCommand::LOAD_SCENARIO, "../case3_straighten.yaml");  // outside the folder: refused
@@ -287,38 +309,19 @@ TEST_F(DistributedCore, TailWheelLockEngagesNearCentreAndHoldsTheCastorAtItsAngl
   constexpr double kToleranceDeg = 2.0;  // TailWheelLock::kDefaultTolerance_deg
   constexpr double kDuration_s = 12.0;
   const std::string sc = path("castor6.yaml");
-  {
-    std::ifstream in(scenario("case1_lateral"));
-    std::ofstream out(sc);
-    std::string line;
-    bool replaced = false;
-    while (std::getline(in, line)) {
-      const auto at = line.find("castor_deg: 0.0");
-      if (line.rfind("initial:", 0) == 0 && at != std::string::npos) {
-        line.replace(at, 15, "castor_deg: 6.0");
-        replaced = true;
-      }
-      out << line << "\n";
-    }
-    ASSERT_TRUE(replaced);
-  }
+  ASSERT_TRUE(rewrite_lines(scenario("case1_lateral"), sc, [](std::string& line) {
+    const auto at = line.find("castor_deg: 0.0");
+    if (line.rfind("initial:", 0) != 0 || at == std::string::npos) return false;
+    line.replace(at, 15, "castor_deg: 6.0");
+    return true;
+  }));
   start("tire_service", {"--scenario", sc, "--lockstep", "--quiet"});
   const pid_t core = start("sim_core", {sc, "--mode", "lockstep", "--paused", "--quiet", "--duration",
                                         std::to_string(kDuration_s), "--out", path("locked.csv")});
-  dds::ParticipantOptions po;
-  po.name = "operator";
-  dds::Participant p(po);
-  dds::Writer<msg::SimControl> ctl(p);
-  ASSERT_TRUE(ctl.wait_for_readers(1, std::chrono::seconds(20)));
-  std::uint64_t seq = 0;
-  auto send = [&](msg::SimCommand c, const std::string& arg = "", double value = 0.0) {
-    msg::SimControl m;
-    m.vehicle_id(1);
-    m.sequence_number(++seq);
-    m.command(c);
-    m.argument(arg);
-    m.value(value);
-    ASSERT_TRUE(ctl.write(m));
+  SimControlSender ctl("operator");
+  ASSERT_TRUE(ctl.wait_for_core());
+  const auto send = [&](msg::SimCommand c, const std::string& arg = "", double value = 0.0) {
+    ASSERT_TRUE(ctl.send(c, arg, value)) << "SimControl write failed";
   };
   send(msg::SimCommand::SET_PARAMETER, "tail_wheel_lock", 0.5);  // neither lock nor release: refused
   send(msg::SimCommand::SET_PARAMETER, "tail_wheel_lock", 1.0);
