@@ -12,6 +12,9 @@
 # Usage: scripts/sanitize.sh [ctest arguments...]
 #   scripts/sanitize.sh                 # configure, build, run everything
 #   scripts/sanitize.sh -R TirReader    # only some tests (the build is still complete)
+#   SANITIZE_TARGETS="config_tests tire_io_tests" scripts/sanitize.sh -R 'YamlReader|TirReader'
+#                                       # build only those test binaries (ccache keeps the
+#                                       # instrumented objects, so a later run continues)
 # Takes long: see README "Sanitizers" for the measured build and suite times.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -27,7 +30,12 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
 start=$(date +%s)
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDECKHAND_SANITIZE=address,undefined \
   -DDECKHAND_FUZZ_IN_SUITE=OFF "${launcher[@]}" >/dev/null
-nice -n 15 cmake --build "$build" -j"$jobs"
+if [ -n "${SANITIZE_TARGETS:-}" ]; then
+  # shellcheck disable=SC2086  # a list of target names
+  nice -n 15 cmake --build "$build" -j"$jobs" --target $SANITIZE_TARGETS
+else
+  nice -n 15 cmake --build "$build" -j"$jobs"
+fi
 built=$(date +%s)
 echo "sanitize: build $(( (built - start) / 60 )) min"
 set +e
