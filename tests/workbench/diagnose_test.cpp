@@ -410,6 +410,10 @@ TEST(Diagnose, ASensorGainMustShowItsOwnSignatureToWin) {
   EXPECT_LT(g.local_explained, 0.7);
   EXPECT_FALSE(g.signature_present);
   EXPECT_EQ(alone.verdict, "none");
+  // ... and it takes no posterior weight: "none" is then the only hypothesis left standing
+  // (before, the gain's dBIC left "none" stated at ~0 % confidence).
+  EXPECT_EQ(g.posterior, 0.0);
+  EXPECT_NEAR(alone.confidence, 1.0, 1e-12);
   const auto both = wb::diagnose(d.problem(true));
   EXPECT_EQ(both.verdict, "swivel");
   EXPECT_EQ(both.candidates.front().name, "swivel");

@@ -408,13 +408,22 @@ DiagnoseResult diagnose(const DiagnoseProblem& problem, const DiagnoseOptions& o
     c.p_adjusted = adj[i];
     c.significant = adj[i] < opt.significance && c.delta_bic < 0.0 && c.signature_present;
   }
-  // BIC weights over {none} U candidates (log-sum-exp for stability).
+  // BIC weights over the hypotheses that may be the verdict: {none} U the candidates that show
+  // their own signature (log-sum-exp for stability). One without it is not an explanation of
+  // this file (it absorbs residual that is not its kind), so it takes no weight: otherwise its
+  // BIC would leave the verdict, "none" included, with a confidence near 0.
   double min_half = 0.0;  // none: dBIC = 0
-  for (const auto& s : screened) min_half = std::min(min_half, 0.5 * s.result.delta_bic);
+  for (const auto& s : screened) {
+    if (s.result.signature_present) min_half = std::min(min_half, 0.5 * s.result.delta_bic);
+  }
   double z = std::exp(-(0.0 - min_half));
-  for (const auto& s : screened) z += std::exp(-(0.5 * s.result.delta_bic - min_half));
+  for (const auto& s : screened) {
+    if (s.result.signature_present) z += std::exp(-(0.5 * s.result.delta_bic - min_half));
+  }
   out.posterior_none = std::exp(min_half) / z;
-  for (auto& s : screened) s.result.posterior = std::exp(-(0.5 * s.result.delta_bic - min_half)) / z;
+  for (auto& s : screened) {
+    s.result.posterior = s.result.signature_present ? std::exp(-(0.5 * s.result.delta_bic - min_half)) / z : 0.0;
+  }
   // Confounding.
   for (std::size_t i = 0; i < m; ++i) {
     for (std::size_t j = i + 1; j < m; ++j) {

@@ -42,8 +42,9 @@
 // RSS_0 with n dof above noise_significance, only when the noise is known) or when no
 // candidate is significant with dBIC < 0 (and its signature, if local); otherwise the
 // best-ranked significant one. Ranking by dBIC. Confidence: BIC weights exp(-dBIC/2),
-// normalised over the candidates and the baseline ("none", dBIC = 0) — an approximate
-// posterior probability (Kass & Raftery 1995). The verdict states the fraction of the
+// normalised over the baseline ("none", dBIC = 0) and the candidates that may be the verdict
+// (a local one without its signature gets weight 0) — an approximate posterior probability
+// (Kass & Raftery 1995). The verdict states the fraction of the
 // error (and of the error above the noise) it leaves unexplained, and whether the runner-up
 // is separable by this file: not if its dBIC is within separable_delta_bic of the verdict's
 // (6: "strong" evidence, Kass & Raftery), then with the manoeuvre phase where the two
