@@ -44,10 +44,11 @@ TEST_F(ReplayTest, ReplayedVehicleStateStreamEqualsTheRecordedOneSampleForSample
   ASSERT_EQ(a.size(), 2001u);
   ASSERT_EQ(b.size(), a.size());
   for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i].bytes, b[i].bytes) << "sample " << i;
-  // Timing: the replayed stream spans the recorded one divided by the rate.
+  // Timing: the replayed stream spans the recorded one divided by the rate (10 % plus 0.1 s for
+  // a late last sample on a loaded 2-core machine: rate 1 would still be twice as long).
   const double span_a = static_cast<double>(a.back().log_time_ns - a.front().log_time_ns) * 1e-9;
   const double span_b = static_cast<double>(b.back().log_time_ns - b.front().log_time_ns) * 1e-9;
-  EXPECT_NEAR(span_b, span_a / 2.0, 0.1 * span_a / 2.0 + 0.02);
+  EXPECT_NEAR(span_b, span_a / 2.0, 0.1 * span_a / 2.0 + 0.1);
   // The replay's clock was published.
   EXPECT_GT(recorded(replayed, "deckhand/SimClock").size(), 10u);
 }
