@@ -187,8 +187,14 @@ int run_launch(const LaunchOptions& o, const std::atomic<bool>& stop) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   if (recorder) {
-    // The core has ended (or been stopped): let the last samples arrive, then close the file.
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    // The core has ended (or been stopped): its last samples went out before its participant
+    // left, so wait for its writers to be gone (at most 3 s), let the helpers' answers to its
+    // last step arrive, then close the file (the capture drains once more on stop).
+    const std::vector<std::string> core_topics = record::recorded_core_topics(*recorder);
+    if (!recorder->wait_for_writers_gone(core_topics, 3.0)) {
+      std::cout << "launch: warning: sim_core's writers still matched at the recorder 3 s after it ended\n";
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
     std::cout << recorder->finish().describe();
     recorder.reset();
   }

@@ -137,7 +137,12 @@ void DdsCapture::run() {
   for (;;) {
     active.clear();
     impl_->wait_set.wait(active, timeout);
-    if (impl_->stop.get_trigger_value()) break;
+    if (impl_->stop.get_trigger_value()) {
+      // What DDS delivered before the stop is part of the recording: one last drain.
+      for (std::size_t i = 0; i < readers_.size(); ++i) drain(i);
+      if (!batch.empty()) queue_.push_batch(batch);
+      break;
+    }
     // Drain every reader, hand the batch over, and while samples keep coming, let them gather
     // in the reader histories for a poll period instead of waking up once per sample.
     for (;;) {

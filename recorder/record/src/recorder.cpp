@@ -174,6 +174,17 @@ bool Recorder::wait_for_writers(const std::vector<std::string>& topics, double t
   }
 }
 
+bool Recorder::wait_for_writers_gone(const std::vector<std::string>& topics, double timeout_s) const {
+  const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
+  for (;;) {
+    bool none = true;
+    for (const auto& t : topics) none = none && matched_writers(t) == 0;
+    if (none) return true;
+    if (Clock::now() >= until) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
+
 RecorderReport Recorder::report() const {
   RecorderReport r;
   const auto counters = capture_->counters();

@@ -24,7 +24,7 @@ TEST_F(RecorderSystemTest, ExportedLockstepRecordingEqualsTheCoresOutputAndCompa
 
   const Csv live = read_csv(path("live.csv"));
   const Csv exported = read_csv(path("run.csv"));
-  ASSERT_EQ(exported.rows.size(), live.rows.size());
+  ASSERT_EQ(exported.rows.size(), live.rows.size()) << read_file(path("launch.log")) << read_file(path("export.log"));
   ASSERT_EQ(exported.rows.size(), 251u);  // 5 s at the scenario's 50 Hz, both ends
   ASSERT_GE(exported.names.size(), 18u);
   for (std::size_t c = 0; c < exported.names.size(); ++c) {

@@ -104,6 +104,9 @@ class Recorder {
   std::int32_t matched_writers(const std::string& topic) const;
   // Waits until every topic in `topics` has a matched writer, at most `timeout_s`.
   bool wait_for_writers(const std::vector<std::string>& topics, double timeout_s) const;
+  // Waits until no topic in `topics` has a matched writer any more (their participants have
+  // left, after their last samples), at most `timeout_s`.
+  bool wait_for_writers_gone(const std::vector<std::string>& topics, double timeout_s) const;
   // Current report (any thread; counts of the writing thread are relaxed atomics).
   RecorderReport report() const;
 
