@@ -12,6 +12,7 @@ deckhand_add_library(workbench
     src/metrics.cpp
     src/phases.cpp
     src/statistics.cpp
+    src/polish_1d.cpp
     src/diagnose.cpp
     src/json_output.cpp
     src/compare.cpp

@@ -5,11 +5,12 @@ deckhand_add_test(workbench_test
     resample_metrics_test.cpp
     phases_test.cpp
     diagnose_test.cpp
+    polish_1d_test.cpp
     compare_test.cpp
     tolerance_check_test.cpp
     study_test.cpp
     input_smoother_test.cpp
-  DEPS deckhand::workbench deckhand::config
+  DEPS deckhand::workbench deckhand::config deckhand::numeric
   LABELS workbench
 )
 

@@ -46,7 +46,7 @@ struct HiddenCase {
   std::string name;
   wb::SynthConfig truth;
   std::vector<std::string> expected;  // candidates in the order they must be found; {"none"}
-  bool to_noise = true;               // require the final RMS within 1.5 sigma (see deck_mu)
+  bool to_noise = true;               // require the final RMS within 1.5 sigma
   bool imperfect = false;             // the base model differs from the truth beyond the hidden
                                       // effect: only the verdict is required
 };
@@ -137,12 +137,10 @@ std::vector<HiddenCase> cases() {
   {
     auto c = truth("case2_diagonal", 12.0, 110);
     c.truth_deck_mu = 0.35;  // wet painted deck; the sidecar says dry (0.9): the mains slide
-    // The residual has a kink at the true mu (where a wheel breaks away moves with mu). Since
-    // the kappa clamp of the rolling direction (docs/physics.md 7.3, point 8) the cost in mu is
-    // not even unimodal near it (probe_fy RMS at mu 0.345: 214 N, 0.35: 57 N, 0.355: 1042 N,
-    // 0.36: 1464 N, 0.37: 621 N) and the add step's 1-D polish stops at 0.3533 (250 N): only
-    // the verdict and the fall are required here until the polish scans (open, issue 10).
-    v.push_back({"wrong deck friction (wet deck, sidecar says dry)", c, {"parameter deck_mu"}, false});
+    // The cost in mu has a kink at the truth (where a wheel breaks away moves with mu), side
+    // minima (probe_fy RMS at mu 0.35: 57 N, 0.357: 1558 N, 0.37: 621 N) and a ripple at 1e-4:
+    // the add step's compass polish (workbench/polish_1d.hpp) gets it to the noise.
+    v.push_back({"wrong deck friction (wet deck, sidecar says dry)", c, {"parameter deck_mu"}});
   }
   {
     auto c = truth("case1_lateral", 8.0, 111);

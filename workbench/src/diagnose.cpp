@@ -1,4 +1,5 @@
 #include "deckhand/workbench/diagnose.hpp"
+#include "deckhand/workbench/polish_1d.hpp"
 
 #include <ceres/ceres.h>
 
@@ -101,63 +102,6 @@ class SimulationCost final : public ceres::CostFunction {
   int threads_;
 };
 
-// One-parameter polish without derivatives: bracket the minimum about p (steps doubling from
-// the finite-difference step), then golden-section search inside the bracket. For costs
-// that are not smooth at the finite-difference scale (a sliding deck: where a wheel breaks
-// away moves with mu, so the residual has a kink at the optimum), where Levenberg-Marquardt
-// on forward differences stalls next to the minimum.
-void polish_1d(const Evaluator& f, const ParameterSpec& s, const DiagnoseOptions& opt, std::vector<double>& p,
-               double& rss_best, Eigen::VectorXd& r_best) {
-  const double h0 = opt.step_fraction * (s.upper - s.lower);
-  Eigen::VectorXd r;
-  int budget = opt.polish_evaluations;
-  const auto cost = [&](double v) {
-    --budget;
-    if (!f({v}, r)) return std::numeric_limits<double>::infinity();
-    const double c = r.squaredNorm();
-    if (c < rss_best) {
-      rss_best = c;
-      r_best = r;
-      p[0] = v;
-    }
-    return c;
-  };
-  double x = p[0], fx = rss_best;
-  double a = std::max(s.lower, x - h0), b = std::min(s.upper, x + h0);
-  double fa = a < x ? cost(a) : fx, fb = b > x ? cost(b) : fx;
-  // Walk downhill with doubling steps until the cost rises again (or the bound).
-  double step = h0;
-  while (budget > 0 && (fa < fx || fb < fx)) {
-    step *= 2.0;
-    if (fb < fx && fb <= fa) {
-      a = x; fa = fx; x = b; fx = fb;
-      b = std::min(s.upper, x + step);
-      if (b <= x) break;
-      fb = cost(b);
-    } else {
-      b = x; fb = fx; x = a; fx = fa;
-      a = std::max(s.lower, x - step);
-      if (a >= x) break;
-      fa = cost(a);
-    }
-  }
-  // Golden section on [a, b] (cost() keeps the best point seen).
-  constexpr double kInvPhi = 0.6180339887498949;
-  double c = b - kInvPhi * (b - a), d = a + kInvPhi * (b - a);
-  double fc = cost(c), fd = cost(d);
-  while (budget > 0 && (b - a) > 0.01 * h0) {
-    if (fc < fd) {
-      b = d; d = c; fd = fc;
-      c = b - kInvPhi * (b - a);
-      fc = cost(c);
-    } else {
-      a = c; c = d; fc = fd;
-      d = a + kInvPhi * (b - a);
-      fd = cost(d);
-    }
-  }
-}
-
 struct Screened {
   CandidateResult result;
   Eigen::VectorXd signature;
@@ -239,7 +183,20 @@ Screened screen(const Candidate& c, const Eigen::VectorXd& r0, const DiagnoseOpt
     rss_best = r_fit.squaredNorm();
     r_best = r_fit;
   }
-  if (opt.polish_1d && p.size() == 1) polish_1d(f, c.parameters[0], opt, p, rss_best, r_best);
+  if (opt.polish_1d && p.size() == 1) {
+    const ParameterSpec& s = c.parameters[0];
+    Polish1dOptions po;
+    po.lower = s.lower;
+    po.upper = s.upper;
+    po.start_step = opt.polish_start_fraction * (s.upper - s.lower);
+    po.min_step = 0.1 * opt.step_fraction * (s.upper - s.lower);
+    po.max_evaluations = opt.polish_evaluations;
+    const Polish1dPoint best = polish_1d([&](double v, Eigen::VectorXd& r) { return f({v}, r); }, po,
+                                         Polish1dPoint{p[0], rss_best, r_best, 0});
+    p[0] = best.x;
+    rss_best = best.rss;
+    r_best = best.residual;
+  }
   res.fitted = p;
   res.rss = rss_best;
   out.residual = r_best;

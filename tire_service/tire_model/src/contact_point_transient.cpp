@@ -76,8 +76,8 @@ double smooth_abs(double x, double eps) {
   return ax >= eps ? ax : x * x * (2.0 * eps - ax) / (eps * eps);
 }
 
-// tan(90 deg - kSlipAngleCapMargin_rad) = 1 / tan(0.5 deg).
-constexpr double kTangentCap = 114.58865012930961;
+// tan(90 deg - kSlipAngleCapMargin_rad) = 1 / tan(kSlipAngleCapMargin_rad).
+const double kTangentCap = 1.0 / std::tan(kSlipAngleCapMargin_rad);
 
 enum class Axis { kLongitudinal, kLateral };
 

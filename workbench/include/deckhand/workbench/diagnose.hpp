@@ -115,11 +115,12 @@ struct DiagnoseOptions {
   bool effective_samples = true;       // n_eff from the residual autocorrelation (false: n)
   double signature_fraction = 0.7;     // local candidates must explain this much of their channel's excess
   double separable_delta_bic = 6.0;    // runner-up within this dBIC of the verdict: not separable
-  // One-parameter candidates: after the LM fit, a derivative-free polish (bracket, then
-  // golden section) of at most polish_evaluations runs. For fits to convergence (adding an
-  // effect), where the cost may have a kink at the optimum (deck friction on a sliding deck).
+  // One-parameter candidates: after the LM fit, the derivative-free polish of polish_1d.hpp
+  // from polish_start_fraction of the bound range down to a tenth of the finite-difference
+  // step, at most polish_evaluations runs. For fits to convergence (adding an effect).
   bool polish_1d = false;
-  int polish_evaluations = 24;
+  int polish_evaluations = 32;
+  double polish_start_fraction = 0.02;
   // Called after each candidate's fit (from the screening thread, one call at a time) with
   // how many are done of how many: for a progress line showing what is being fitted.
   std::function<void(std::size_t done, std::size_t total, const CandidateResult&)> on_candidate_done;

@@ -27,9 +27,11 @@ enum SensitivityOutput : int { kSensFx = 0, kSensFy, kSensMz, kNumSensitivityOut
 // d(fx_N, fy_N, mz_Nm) / d(vcx_mps, vcy_mps, spin_radps, yaw_rate_radps), row-major
 // (units N s/m, N s/rad, N m s/m, N m s/rad as the pair says).
 struct ForceSensitivity {
-  std::array<double, kNumSensitivityOutputs * kNumSensitivityInputs> d{};
-  double at(int out, int in) const { return d[static_cast<std::size_t>(out * kNumSensitivityInputs + in)]; }
-  double& at(int out, int in) { return d[static_cast<std::size_t>(out * kNumSensitivityInputs + in)]; }
+  static constexpr int kInputs = static_cast<int>(kNumSensitivityInputs);
+  static constexpr int kOutputs = static_cast<int>(kNumSensitivityOutputs);
+  std::array<double, static_cast<std::size_t>(kOutputs * kInputs)> d{};
+  double at(int out, int in) const { return d[static_cast<std::size_t>(out * kInputs + in)]; }
+  double& at(int out, int in) { return d[static_cast<std::size_t>(out * kInputs + in)]; }
 };
 
 // What the tire side answers for one wheel and one frame.
