@@ -11,6 +11,8 @@
 #include <fstream>
 #include <iostream>
 #include <mutex>
+#include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -47,6 +49,25 @@ constexpr double kOwnerWindow_s = 0.5;  // the owner's stream is "commanding" wh
 double now_s() { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); }
 double wall_ms() {
   return std::chrono::duration<double, std::milli>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+// The command thread's tick of a view-only station (it writes nothing), and the rate of a
+// station whose command profile offers no deadline.
+constexpr double kViewOnlyTickHz = 10.0;
+constexpr double kNoDeadlineCommandHz = 100.0;
+
+// The RsdCommand rate: `requested` (Hz, 0 = derive) against the deadline the writer offers.
+double command_rate_hz(double requested, const eprosima::fastrtps::Duration_t& deadline, const std::string& profile) {
+  if (deadline == eprosima::fastrtps::c_TimeInfinite) return requested > 0.0 ? requested : kNoDeadlineCommandHz;
+  const double deadline_s = static_cast<double>(deadline.to_ns()) * 1e-9;
+  if (requested <= 0.0) return 2.0 / deadline_s;
+  if (1.0 / requested >= deadline_s) {
+    std::ostringstream os;
+    os << "station: command_hz " << requested << " Hz cannot meet the RsdCommand deadline of " << deadline_s
+       << " s that profile " << profile << " offers (it needs more than " << 1.0 / deadline_s << " Hz)";
+    throw std::runtime_error(os.str());
+  }
+  return requested;
 }
 
 // The next tick of a periodic thread. A thread descheduled for several periods (a loaded
@@ -200,6 +221,7 @@ int run_station(const StationOptions& o_in, const std::atomic<bool>& stop) {
   dds::Reader<msg::RsdCommand> cmd_reader(participant);
   std::unique_ptr<dds::Writer<msg::RsdCommand>> cmd_writer;
   std::unique_ptr<dds::Writer<msg::SimControl>> ctl_writer;
+  double command_hz = o.command_hz > 0.0 ? o.command_hz : kViewOnlyTickHz;  // set with the writer below
   eprosima::fastdds::dds::InstanceHandle_t own_writer;  // to tell our samples from another station's
   if (!o.view_only) {
     // rsd_controller's QoS (deckhand_command_writer), strength 0 while the station does not
@@ -211,6 +233,7 @@ int run_station(const StationOptions& o_in, const std::atomic<bool>& stop) {
                                cmd_writer->profile() + ")");
     }
     own_writer = cmd_writer->native()->get_instance_handle();
+    command_hz = command_rate_hz(o.command_hz, cmd_writer->native()->get_qos().deadline().period, cmd_writer->profile());
     ctl_writer = std::make_unique<dds::Writer<msg::SimControl>>(participant);
   }
   const std::uint32_t vid = o.vehicle_id;
@@ -551,7 +574,7 @@ int run_station(const StationOptions& o_in, const std::atomic<bool>& stop) {
   // --- command thread: RsdCommand while the station commands, queued SimControl
   std::atomic<bool> threads_stop{false};
   std::thread commander([&] {
-    const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / o.command_hz));
+    const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / command_hz));
     auto next = Clock::now();
     msg::RsdCommand cmd;
     cmd.vehicle_id(vid);

@@ -159,7 +159,9 @@ TEST_F(StationOwnership, StationTakesControlFromTheControllerAndReleaseHandsItBa
   ASSERT_GT(port, 0) << log_of("station", 3);
   Watch watch(domain_);
   // The controller commands: the carriage moves forward.
-  ASSERT_TRUE(until([&] { return watch.last_vx > 0.1; }, std::chrono::seconds(90), [&] { watch.drain(); }))
+  // (The watch's own command reader may match after sim_core's: wait for a command too.)
+  ASSERT_TRUE(until([&] { return watch.last_vx > 0.1 && !watch.last_source.empty(); }, std::chrono::seconds(90),
+                    [&] { watch.drain(); }))
       << "the carriage never followed the controller\n" << logs();
   EXPECT_EQ(watch.last_source, "rsd_injector");
 

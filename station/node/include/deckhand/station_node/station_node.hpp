@@ -40,7 +40,10 @@ struct StationOptions {
   std::string dds_profile = "deckhand_local";
   std::uint32_t vehicle_id = 1;
   double display_hz = 30.0;
-  double command_hz = 100.0;         // > 50 Hz: sim_core's reader skips an owner silent for its 20 ms deadline
+  // RsdCommand rate while commanding; 0: twice per deadline the command writer's profile offers
+  // (sim_core's reader requests the same deadline and skips an owner silent past it: 100 Hz for
+  // deckhand_command_writer's 20 ms). A rate that cannot meet that deadline is refused.
+  double command_hz = 0.0;
   double deadman_s = 0.5;         // keys send keyup; this catches a frozen or lost browser
   bool view_only = false;            // a replay or an observer: no RsdCommand, no SimControl
   bool require_token = false;        // a token even on loopback (a shared host)
