@@ -86,5 +86,21 @@ TEST(EffectSwitches, DefaultModelIsEachEffectsOwnDefault) {
   }
 }
 
+// The tire library used alone (`deckhand tire`, the tire service's defaults) starts from
+// TransientOptions{}: those initial values must be the vehicle's default model, or a tire
+// sweep and a vehicle run would differ by a switch nobody set.
+TEST(EffectSwitches, TireLibraryDefaultsAreTheCataloguesDefaultModel) {
+  ModelConfig c = everything_on();
+  EffectSet(testing::reference_vehicle()).configure(c);
+  const tire_model::TransientOptions lib{};
+  EXPECT_EQ(lib.steady.load_sensitivity, c.tire.steady.load_sensitivity);
+  EXPECT_EQ(lib.steady.turn_slip, c.tire.steady.turn_slip);
+  EXPECT_EQ(lib.nonlinear_relaxation, c.tire.nonlinear_relaxation);
+  EXPECT_EQ(lib.low_speed_damping, c.tire.low_speed_damping);
+  EXPECT_EQ(lib.rolling_resistance, c.tire.rolling_resistance);
+  EXPECT_EQ(lib.camber_transient, c.tire.camber_transient);
+  EXPECT_EQ(lib.ply_steer_conicity, c.tire.ply_steer_conicity);
+}
+
 }  // namespace
 }  // namespace deckhand::sim_core

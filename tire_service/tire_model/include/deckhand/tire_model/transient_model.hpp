@@ -28,7 +28,8 @@ struct TransientState {
 
 // Switches of the tire model. The initial values are the tire library's own (tire-only use: the
 // `deckhand tire` commands, benchmarks); in the vehicle model each switch is owned by the effect of
-// the same name (sim_core/effects/src/<name>.cpp), which sets it for every run.
+// the same name (sim_core/effects/src/<name>.cpp), which sets it for every run. The two agree
+// (tests/sim_core/effect_switches_test.cpp, TireLibraryDefaultsAreTheCataloguesDefaultModel).
 struct TransientOptions {
   SteadyStateOptions steady;            // load_sensitivity, turn_slip
   bool nonlinear_relaxation = true;     // off: constant sigma = C_Falpha / C_Fy (linear model)
