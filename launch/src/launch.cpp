@@ -15,9 +15,11 @@
 #include "deckhand/dds/participant.hpp"
 #include "deckhand/dds/reader.hpp"
 #include "deckhand/dds/shm_files.hpp"
+#include "deckhand/dds/topic_traits.hpp"
 #include "deckhand/launch/process_set.hpp"
 #include "deckhand/record/recorder.hpp"
 #include "deckhand/record/start_gate.hpp"
+#include "deckhand/record/topic_filter.hpp"
 
 namespace deckhand::launch {
 namespace {
@@ -63,6 +65,13 @@ int run_launch(const LaunchOptions& o, const std::atomic<bool>& stop) {
   if (lockstep) ts.args.push_back("--lockstep");
   if (!o.tire_model.empty()) ts.args.insert(ts.args.end(), {"--tire-model", o.tire_model});
   if (!o.effects.empty()) ts.args.insert(ts.args.end(), {"--effects", o.effects});
+  if (!o.record_path.empty()) {
+    // The recorder (below) is one more reader of TireForces: the tire side's first answer
+    // waits until its writer has matched it and the core's, or the recording misses step 0.
+    record::TopicFilter rf;
+    rf.include = record::split_patterns(o.record_topics);
+    if (rf.selects(dds::TopicTraits<msg::TireForces>::topic)) ts.args.insert(ts.args.end(), {"--wait-readers", "2"});
+  }
   const pid_t ts_pid = set.start(ts);
   pid_t ctl_pid = -1;
   if (o.controller != "none") {

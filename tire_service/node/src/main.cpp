@@ -32,6 +32,10 @@ int main(int argc, char** argv) {
   app.add_flag("--no-sensitivity", no_sensitivity, "Do not answer the force sensitivity (plain hold; tests only)");
   app.add_flag("--no-realtime-priority", no_rt, "Do not try SCHED_FIFO / mlockall");
   app.add_flag("--quiet", quiet, "No per-second status line");
+  app.add_option("--wait-readers", o.wait_readers,
+                 "Before the first answer, wait (at most 10 s) until TireForces has matched this many readers "
+                 "(the core's and a recorder's: 2)")
+      ->check(CLI::Range(0, 64));
   CLI11_PARSE(app, argc, argv);
   try {
     for (const auto& v : vehicles) {

@@ -54,6 +54,7 @@ struct TireServiceNode::Impl {
   std::unique_ptr<dds::CallbackReaderThread<msg::VehicleState>> thread;
   mutable std::mutex counters_mutex;
   TireServiceCounters counters;
+  bool readers_checked = false;  // the wait for options.wait_readers is done (reader thread only)
   msg::TireForces out;
   tire_model::VehicleTires::Answers answers{};
 
@@ -107,6 +108,14 @@ struct TireServiceNode::Impl {
     side->answered = true;
     side->last_step = step;
 
+    if (!readers_checked) {
+      readers_checked = true;
+      const auto timeout = std::chrono::milliseconds(static_cast<long>(options.readers_timeout_s * 1000.0));
+      if (options.wait_readers > 0 && !writer->wait_for_readers(options.wait_readers, timeout)) {
+        spdlog::warn("tire_service: TireForces has not matched {} readers within {} s; answering anyway",
+                     options.wait_readers, options.readers_timeout_s);
+      }
+    }
     out.vehicle_id(s.vehicle_id());
     out.stamp(s.stamp());
     out.frame_dt_s(s.frame_dt_s());

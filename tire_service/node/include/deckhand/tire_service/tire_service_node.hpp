@@ -32,6 +32,11 @@ struct TireServiceOptions {
   bool lockstep = false;                              // lockstep QoS (reliable, every sample)
   bool with_sensitivity = true;                       // answer the force sensitivity
   double max_frame_gap_s = 0.1;                       // longest interval one answer advances over
+  // Before the first answer: wait until the TireForces writer has matched this many readers (at
+  // most readers_timeout_s). A recorder started beside the core (launch --record) is one more
+  // reader; until the writer has matched it, the recorder misses the answers (step 0).
+  int wait_readers = 0;
+  double readers_timeout_s = 10.0;
 };
 
 struct TireServiceCounters {
