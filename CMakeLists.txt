@@ -67,6 +67,7 @@ endif()
 
 add_subdirectory(numeric)
 add_subdirectory(config)
+add_subdirectory(measurement)
 add_subdirectory(idl)
 add_subdirectory(realtime)
 add_subdirectory(transport)

@@ -32,6 +32,7 @@ constexpr std::array<QuantityInfo, static_cast<std::size_t>(Quantity::kCount_)> 
     {"deck angle", "deg", -90.0, 90.0, false, "a deck rolls or pitches a few degrees; 90 deg is a capsized ship"},
     {"slip angle", "deg", -90.0, 90.0, false, "steady-state tire models are defined up to 90 deg"},
     {"angular rate", "deg/s", -1e5, 1e5, false, "a castor swings at up to about 1000 deg/s"},
+    {"wheel spin rate", "rad/s", -1e5, 1e5, false, "a 0.3 m wheel rolling at 100 m/s spins at about 330 rad/s"},
     {"longitudinal slip", "", -1.0, 100.0, false, "-1 is a locked wheel"},
     {"turn slip", "1/m", -1e3, 1e3, false, "a turn of 1 mm radius"},
     {"inflation pressure", "Pa", 0.0, 1e8, true, "aircraft tires are inflated to about 1e6 Pa"},

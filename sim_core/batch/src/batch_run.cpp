@@ -8,6 +8,8 @@
 
 #include "deckhand/config/plausible.hpp"
 
+#include "deckhand/measurement/channel_catalogue.hpp"
+#include "deckhand/sim_core/batch/batch_channels.hpp"
 #include "deckhand/sim_core/effects/effect_registry.hpp"
 #include "deckhand/sim_core/batch/frame_session.hpp"
 #include "deckhand/tire_model/vehicle_tires.hpp"
@@ -43,57 +45,15 @@ void check_run_size(double duration_s, double rate_hz) {
 }  // namespace
 
 std::vector<std::string> output_channel_names(DriveMode drive) {
-  std::vector<std::string> n = {"time_s",       "claw_x_m",      "claw_y_m",         "deck_roll_deg",
-                                "deck_pitch_deg", "deck_mu",     "probe_fx_N",       "probe_fy_N",
-                                "heading_deg",  "castor_deg",    "pos_x_m",          "pos_y_m",
-                                "defl_left_y_m", "defl_right_y_m", "defl_tail_y_m",  "fz_left_N",
-                                "fz_right_N",   "fz_tail_N",     "yaw_rate_degps",   "castor_rate_degps",
-                                "vel_x_mps",    "vel_y_mps",     "fx_left_N",        "fy_left_N",
-                                "fx_right_N",   "fy_right_N",    "fx_tail_N",        "fy_tail_N",
-                                "mz_tail_Nm",   "spin_left_radps", "spin_right_radps", "spin_tail_radps"};
-  if (drive == DriveMode::kCommand) {
-    n.push_back("rsd_cmd_vx_mps");
-    n.push_back("rsd_cmd_vy_mps");
-  }
-  return n;
+  return measurement::run_columns(catalogue_drive(drive));
 }
 
 void fill_output_row(double t_s, const double* x, const ModelOutputs& o, DriveMode drive, std::vector<double>& row) {
-  row = {t_s,
-         o.p_DK_D.x,
-         o.p_DK_D.y,
-         o.input.deck_roll_rad * kDegPerRad,
-         o.input.deck_pitch_rad * kDegPerRad,
-         o.input.mu,
-         o.f_probe_B.x,
-         o.f_probe_B.y,
-         x[kHeading] * kDegPerRad,
-         wrap_deg(x[kCastor] * kDegPerRad),
-         x[kPosX],
-         x[kPosY],
-         o.defl_y_m[kLeft],
-         o.defl_y_m[kRight],
-         o.defl_y_m[kTail],
-         o.fz_N[kLeft],
-         o.fz_N[kRight],
-         o.fz_N[kTail],
-         x[kYawRate] * kDegPerRad,
-         x[kCastorRate] * kDegPerRad,
-         x[kVelX],
-         x[kVelY],
-         o.tire_W[kLeft].fx_N,
-         o.tire_W[kLeft].fy_N,
-         o.tire_W[kRight].fx_N,
-         o.tire_W[kRight].fy_N,
-         o.tire_W[kTail].fx_N,
-         o.tire_W[kTail].fy_N,
-         o.tire_W[kTail].mz_Nm,
-         x[kSpinLeft],
-         x[kSpinRight],
-         x[kSpinTail]};
-  if (drive == DriveMode::kCommand) {
-    row.push_back(o.input.rsd_cmd_D.x);
-    row.push_back(o.input.rsd_cmd_D.y);
+  const measurement::Drive d = catalogue_drive(drive);
+  row.clear();
+  row.push_back(t_s);
+  for (std::size_t i = 0; i < measurement::kChannelCount; ++i) {
+    if (measurement::run_writes(measurement::kChannels[i], d)) row.push_back(channel_value(i, x, o));
   }
 }
 
@@ -170,10 +130,7 @@ RunInfo make_run_info(const Scenario& sc, const PreparedRun& p, const RunOptions
   info.claw_y_m = sc.initial.p_DK_D.y;
   info.deck_mu = sc.deck_mu_nominal;
   info.castor_locked = sc.castor_locked;
-  info.inputs = sc.inputs.drive == DriveMode::kClaw
-                    ? std::vector<std::string>{"claw_x_m", "claw_y_m", "deck_roll_deg", "deck_pitch_deg", "deck_mu"}
-                    : std::vector<std::string>{"rsd_cmd_vx_mps", "rsd_cmd_vy_mps", "deck_roll_deg", "deck_pitch_deg",
-                                               "deck_mu"};
+  info.inputs = measurement::run_input_columns(catalogue_drive(sc.inputs.drive));
   info.effects = p.effects->active();
   for (const auto& name : info.effects) {
     const Effect* e = find_effect(name);

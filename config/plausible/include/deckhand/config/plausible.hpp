@@ -46,6 +46,7 @@ enum class Quantity : std::uint8_t {
   kDeckAngle_deg,       // deck roll and pitch
   kSlipAngle_deg,       // tire slip angle and camber
   kAngleRate_degps,     // yaw and castor rates
+  kWheelSpin_radps,     // wheel spin rates
   kSlipRatio,           // longitudinal slip kappa
   kTurnSlip_per_m,      // turn slip phi
   kPressure_Pa,         // inflation pressure

@@ -86,7 +86,10 @@ long frames_per_output(double frame_hz, double output_rate_hz);
 // What produced a run, for its sidecar (the integrator statistics and wall time are the caller's).
 RunInfo make_run_info(const Scenario& scenario, const PreparedRun& prepared, const RunOptions& options);
 
-// Output channel names, in CSV order, and the row for one output time.
+// Output channel names, in CSV order, and the row for one output time: time_s and the
+// catalogue channels the run writes under `drive` (measurement::run_columns), filled by the
+// catalogue's accessors (batch_channels.hpp). The row does not allocate once its capacity
+// holds a row.
 std::vector<std::string> output_channel_names(DriveMode drive);
 void fill_output_row(double t_s, const double* x, const ModelOutputs& o, DriveMode drive, std::vector<double>& row);
 
