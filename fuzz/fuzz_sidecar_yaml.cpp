@@ -1,18 +1,24 @@
-// Measurement sidecars (workbench::read_sidecar) for a CSV with the shipped deck trial's
-// columns: refused with a ConfigError naming file, line and key, or accepted with inputs
-// that are CSV columns, a positive plausible deck friction and positive noise sigmas.
+// Measurement sidecars (workbench::read_sidecar) for a CSV with every measurement channel of the
+// channel catalogue (measurement/channel_catalogue.hpp): refused with a ConfigError naming file,
+// line and key, or accepted with inputs that are CSV columns, a positive plausible deck friction
+// and positive noise sigmas.
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include "deckhand/config/plausible.hpp"
+#include "deckhand/measurement/channel_catalogue.hpp"
 #include "deckhand/workbench/measurement.hpp"
 #include "fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const std::vector<std::string> kColumns = {"claw_x_m",   "claw_y_m",    "deck_roll_deg", "deck_pitch_deg",
-                                                    "probe_fx_N", "probe_fy_N",  "heading_deg",   "castor_deg",
-                                                    "pos_x_m",    "pos_y_m"};
+  static const std::vector<std::string> kColumns = [] {
+    std::vector<std::string> v;
+    for (const auto& c : deckhand::measurement::kChannels) {
+      if (c.scope == deckhand::measurement::Scope::kMeasurement) v.push_back(deckhand::measurement::column_name(c));
+    }
+    return v;
+  }();
   const std::string path = deckhand::fuzz::temp_file("sidecar.yaml", data, size);
   deckhand::fuzz::expect_only<deckhand::workbench::MeasurementError>([&] {
     const auto s = deckhand::workbench::read_sidecar(path, kColumns);

@@ -1,6 +1,7 @@
 add_subdirectory(support)
 add_subdirectory(numeric)
 add_subdirectory(config)
+add_subdirectory(measurement)
 add_subdirectory(idl)
 add_subdirectory(realtime)
 add_subdirectory(tire_service)

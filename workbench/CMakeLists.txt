@@ -18,7 +18,7 @@ deckhand_add_library(workbench
     src/tolerance_check.cpp
     src/study.cpp
     src/workflow.cpp
-  PUBLIC_DEPS deckhand::config Eigen3::Eigen nlohmann_json::nlohmann_json
+  PUBLIC_DEPS deckhand::config deckhand::measurement Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE_DEPS deckhand::numeric spdlog::spdlog Ceres::ceres Threads::Threads
 )
 

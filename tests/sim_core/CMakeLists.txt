@@ -15,6 +15,7 @@ deckhand_add_test(sim_core_test
     effect_switches_test.cpp
     wheel_brake_test.cpp
     time_series_cubic_test.cpp
+    batch_channels_test.cpp
   DEPS deckhand::sim_core deckhand::tire_io deckhand::tire_model
   LABELS sim_core
 )

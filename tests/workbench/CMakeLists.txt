@@ -2,6 +2,7 @@
 deckhand_add_test(workbench_test
   SOURCES
     measurement_test.cpp
+    measurement_channels_test.cpp
     resample_metrics_test.cpp
     phases_test.cpp
     diagnose_test.cpp

@@ -4,15 +4,13 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "deckhand/workbench/measurement.hpp"
+#include "deckhand/measurement/channel_catalogue.hpp"
 
 namespace deckhand::workbench {
 
 bool is_angle_column(std::string_view column) {
-  for (const auto& info : known_channels()) {
-    if (info.dimension == Dimension::Angle && canonical_column(info) == column) return true;
-  }
-  return false;
+  const measurement::Channel* c = measurement::find_column(column);
+  return c != nullptr && measurement::is_circular(*c);
 }
 
 double wrap_deg(double a) {

@@ -13,6 +13,7 @@
 #include "deckhand/config/decimal.hpp"
 #include "deckhand/config/plausible.hpp"
 #include "deckhand/config/yaml_reader.hpp"
+#include "deckhand/measurement/channel_catalogue.hpp"
 #include "deckhand/numeric/constants.hpp"
 
 namespace deckhand::workbench {
@@ -29,44 +30,20 @@ std::string locate(const std::string& file, int line, int column) {
   return s;
 }
 
-const std::vector<ChannelInfo> kChannels = {
-    {"claw_x", Dimension::Length, "m", true},
-    {"claw_y", Dimension::Length, "m", true},
-    {"rsd_cmd_vx", Dimension::Speed, "mps", true},
-    {"rsd_cmd_vy", Dimension::Speed, "mps", true},
-    {"deck_roll", Dimension::Angle, "deg", true},
-    {"deck_pitch", Dimension::Angle, "deg", true},
-    {"deck_mu", Dimension::Dimensionless, "", true},
-    {"brake_left", Dimension::Torque, "Nm", true},
-    {"brake_right", Dimension::Torque, "Nm", true},
-    {"probe_fx", Dimension::Force, "N", false},
-    {"probe_fy", Dimension::Force, "N", false},
-    {"heading", Dimension::Angle, "deg", false},
-    {"castor", Dimension::Angle, "deg", false},
-    {"pos_x", Dimension::Length, "m", false},
-    {"pos_y", Dimension::Length, "m", false},
-    {"defl_left_y", Dimension::Length, "m", false},
-    {"defl_right_y", Dimension::Length, "m", false},
-    {"defl_tail_y", Dimension::Length, "m", false},
-    {"fz_left", Dimension::Force, "N", false},
-    {"fz_right", Dimension::Force, "N", false},
-    {"fz_tail", Dimension::Force, "N", false},
-};
+// The measurement channels of the catalogue (measurement/channel_catalogue.hpp), in its order.
+const std::vector<ChannelInfo> kChannels = [] {
+  std::vector<ChannelInfo> v;
+  for (const auto& c : measurement::kChannels) {
+    if (c.scope == measurement::Scope::kMeasurement) v.push_back(c);
+  }
+  return v;
+}();
 
 const std::vector<std::string> kUnits = {"m", "mps", "N", "Nm", "deg", "degps", "rad", "s"};
 
-bool unit_fits(Dimension d, const std::string& unit) {
-  switch (d) {
-    case Dimension::Length: return unit == "m";
-    case Dimension::Speed: return unit == "mps";
-    case Dimension::Force: return unit == "N";
-    case Dimension::Torque: return unit == "Nm";
-    case Dimension::Angle: return unit == "deg" || unit == "rad";
-    case Dimension::AngleRate: return unit == "degps";
-    case Dimension::Time: return unit == "s";
-    case Dimension::Dimensionless: return unit.empty();
-  }
-  return false;
+// The canonical unit, or rad for a channel stored in deg.
+bool unit_fits(const ChannelInfo& info, const std::string& unit) {
+  return unit == info.unit || (info.unit == "deg" && unit == "rad");
 }
 
 std::string_view trim_view(std::string_view s) {
@@ -90,22 +67,6 @@ void split_cells(std::string_view line, std::vector<std::string_view>& cells) {
     cells.push_back(trim_view(line.substr(start, comma - start)));
     start = comma + 1;
   }
-}
-
-// Quantity of a channel's values in its canonical unit (plausible.hpp).
-config::Quantity quantity_of(const ChannelInfo& info) {
-  using config::Quantity;
-  switch (info.dimension) {
-    case Dimension::Length: return info.name.substr(0, 4) == "defl" ? Quantity::kDeflection_m : Quantity::kPosition_m;
-    case Dimension::Speed: return Quantity::kSpeed_mps;
-    case Dimension::Force: return Quantity::kForce_N;
-    case Dimension::Torque: return Quantity::kTorque_Nm;
-    case Dimension::Angle: return info.name.substr(0, 4) == "deck" ? Quantity::kDeckAngle_deg : Quantity::kAngle_deg;
-    case Dimension::AngleRate: return Quantity::kAngleRate_degps;
-    case Dimension::Time: return Quantity::kTime_s;
-    case Dimension::Dimensionless: return Quantity::kFriction;
-  }
-  return Quantity::kForce_N;
 }
 
 // Parses one numeric cell; throws for non-numbers, NaN/inf and values outside the
@@ -153,15 +114,15 @@ std::string format_double(double v) {
 // Quantity of a channel's noise sigma (> 0, at most the channel's own scale).
 config::Quantity noise_quantity(const ChannelInfo& info) {
   using config::Quantity;
-  switch (info.dimension) {
-    case Dimension::Length: return Quantity::kNoiseLength_m;
-    case Dimension::Speed: return Quantity::kNoiseSpeed_mps;
-    case Dimension::Force: return Quantity::kNoiseForce_N;
-    case Dimension::Torque: return Quantity::kNoiseTorque_Nm;
-    case Dimension::Angle: return Quantity::kNoiseAngle_deg;
-    case Dimension::AngleRate: return Quantity::kNoiseAngle_deg;
-    case Dimension::Time: return Quantity::kDuration_s;
-    case Dimension::Dimensionless: return Quantity::kNoiseFriction;
+  using measurement::Dimension;
+  switch (measurement::dimension(info)) {
+    case Dimension::kLength: return Quantity::kNoiseLength_m;
+    case Dimension::kSpeed: return Quantity::kNoiseSpeed_mps;
+    case Dimension::kForce: return Quantity::kNoiseForce_N;
+    case Dimension::kTorque: return Quantity::kNoiseTorque_Nm;
+    case Dimension::kAngle: return Quantity::kNoiseAngle_deg;
+    case Dimension::kAngleRate: return Quantity::kNoiseAngle_deg;
+    case Dimension::kDimensionless: return Quantity::kNoiseFriction;
   }
   return Quantity::kNoiseForce_N;
 }
@@ -175,17 +136,11 @@ MeasurementError::MeasurementError(std::string file, int line, int column, const
 const std::vector<ChannelInfo>& known_channels() { return kChannels; }
 
 const ChannelInfo* find_channel(std::string_view channel) {
-  for (const auto& c : kChannels) {
-    if (c.name == channel) return &c;
-  }
-  return nullptr;
+  const ChannelInfo* c = measurement::find_channel(channel);
+  return c != nullptr && c->scope == measurement::Scope::kMeasurement ? c : nullptr;
 }
 
-std::string canonical_column(const ChannelInfo& info) {
-  std::string s(info.name);
-  if (!info.canonical_unit.empty()) s += "_" + std::string(info.canonical_unit);
-  return s;
-}
+std::string canonical_column(const ChannelInfo& info) { return measurement::column_name(info); }
 
 const Channel* Measurement::find(std::string_view column) const {
   for (const auto& c : channels) {
@@ -258,19 +213,11 @@ Measurement parse_measurement_csv(const std::string& text_in, const std::string&
         const int col = static_cast<int>(c + 1);
         if (h.empty()) throw MeasurementError(file, line_no, col, "empty column name");
         if (h == "time_s") throw MeasurementError(file, line_no, col, "second 'time_s' column");
-        std::string channel;
-        std::string unit;
-        if (h == "deck_mu") {
-          channel = h;
-        } else {
-          const std::size_t us = h.rfind('_');
-          unit = us == std::string::npos ? std::string() : h.substr(us + 1);
-          channel = us == std::string::npos ? h : h.substr(0, us);
-        }
+        auto [channel, unit] = measurement::split_column(h);
         const ChannelInfo* info = find_channel(channel);
         // A channel the workbench knows must carry a known unit; other columns (e.g. the
         // wheel spins a run writes, spin_left_radps) are ignored with a warning.
-        if (info != nullptr && h != "deck_mu" && std::find(kUnits.begin(), kUnits.end(), unit) == kUnits.end()) {
+        if (info != nullptr && !(info->unit.empty() && h == info->name) && std::find(kUnits.begin(), kUnits.end(), unit) == kUnits.end()) {
           throw MeasurementError(file, line_no, col,
                                  "column '" + h + "': unknown unit suffix '" + unit +
                                      "' (expected <channel>_<unit> with unit one of m, mps, N, "
@@ -281,7 +228,7 @@ Measurement parse_measurement_csv(const std::string& text_in, const std::string&
                        col, h, channel);
           continue;
         }
-        if (!unit_fits(info->dimension, unit)) {
+        if (!unit_fits(*info, unit)) {
           throw MeasurementError(file, line_no, col,
                                  "column '" + h + "': unit '" + unit + "' does not fit channel '" +
                                      channel + "' (use '" + canonical_column(*info) + "')");
@@ -292,8 +239,8 @@ Measurement parse_measurement_csv(const std::string& text_in, const std::string&
         }
         plan[c].channel_index = static_cast<int>(m.channels.size());
         plan[c].scale = (unit == "rad") ? kDegPerRad : 1.0;
-        plan[c].quantity = quantity_of(*info);
-        m.channels.push_back({canon, std::string(info->name), std::string(info->canonical_unit), {}});
+        plan[c].quantity = info->range;
+        m.channels.push_back({canon, std::string(info->name), std::string(info->unit), {}});
         m.channels.back().values.reserve(lines);
       }
       m.time_s.reserve(lines);
@@ -406,12 +353,17 @@ Sidecar read_sidecar(const std::string& yaml_path, const std::vector<std::string
   const auto has_input = [&](const char* c) {
     return std::find(s.inputs.begin(), s.inputs.end(), c) != s.inputs.end();
   };
-  if (s.drive == Drive::Claw && !(has_input("claw_x_m") && has_input("claw_y_m"))) {
-    y.fail("inputs", "drive: claw needs claw_x_m and claw_y_m among the inputs");
+  // The drive's own inputs (claw position or RSD command, catalogue roles) must be logged.
+  const measurement::Role own = s.drive == Drive::Claw ? measurement::Role::kClawInput : measurement::Role::kCommandInput;
+  std::string needed;
+  bool all = true;
+  for (const auto& info : kChannels) {
+    if (info.role != own) continue;
+    const std::string col = canonical_column(info);
+    needed += (needed.empty() ? "" : " and ") + col;
+    all = all && has_input(col.c_str());
   }
-  if (s.drive == Drive::Command && !(has_input("rsd_cmd_vx_mps") && has_input("rsd_cmd_vy_mps"))) {
-    y.fail("inputs", "drive: command needs rsd_cmd_vx_mps and rsd_cmd_vy_mps among the inputs");
-  }
+  if (!all) y.fail("inputs", std::string("drive: ") + drive + " needs " + needed + " among the inputs");
   if (y.has("noise")) {
     config::YamlMap noise = y.map("noise");
     for (const auto& info : kChannels) {

@@ -7,10 +7,13 @@
 
 #include "deckhand/mcap/reader.hpp"
 #include "deckhand/record/cdr_decode.hpp"
+#include "deckhand/measurement/channel_catalogue.hpp"
+#include "deckhand/sim_core/batch/batch_channels.hpp"
 #include "deckhand/sim_core/batch/batch_run.hpp"
 #include "deckhand/sim_core/io/result_writer.hpp"
 #include "deckhand/sim_core/io/scenario_file.hpp"
 #include "deckhand/sim_core/model/planar.hpp"
+#include "deckhand/sim_core/model/state_layout.hpp"
 #include "deckhand/numeric/constants.hpp"
 
 namespace deckhand::record_export {
@@ -37,6 +40,45 @@ T decode(const mcap::MessageView& m, const std::string& file) {
                              " ns) does not decode as " + (m.schema ? m.schema->name : std::string("its type")));
   }
   return s;
+}
+
+// The recorded step in the batch run's terms: the state vector and the model outputs that the
+// channel catalogue's accessors read (sim_core/batch/batch_channels.hpp), from the VehicleState,
+// its TireForces (nullptr: not in the file, those values NaN) and the RSD command in force (a
+// held or stopped command is a zero velocity command). What the recording does not carry is
+// NaN in the state (and zero in the outputs).
+void recorded_sample(const msg::VehicleState& s, const msg::TireForces* f, const msg::RsdCommand* cmd,
+                     std::vector<double>& x, sim_core::ModelOutputs& o) {
+  using namespace sim_core;
+  x.assign(kStateSize, kNaN);
+  x[kPosX] = s.x_m();
+  x[kPosY] = s.y_m();
+  x[kHeading] = s.heading_rad();
+  x[kVelX] = s.vx_mps();
+  x[kVelY] = s.vy_mps();
+  x[kYawRate] = s.yaw_rate_radps();
+  x[kCastor] = s.castor_rad();
+  x[kCastorRate] = s.castor_rate_radps();
+  const auto& wh = s.wheels();
+  x[kSpinLeft] = wh[0].spin_radps();
+  x[kSpinRight] = wh[1].spin_radps();
+  x[kSpinTail] = wh[2].spin_radps();
+  o = ModelOutputs{};
+  o.p_DK_D = {s.claw_x_m(), s.claw_y_m()};
+  o.f_probe_B = {s.probe_fx_N(), s.probe_fy_N()};
+  o.input.deck_roll_rad = s.deck_roll_rad();
+  o.input.deck_pitch_rad = s.deck_pitch_rad();
+  o.input.mu = wh[0].mu();
+  const bool moving = cmd != nullptr && !(cmd->hold() || cmd->emergency_stop());
+  o.input.rsd_cmd_D = {moving ? cmd->carriage_vx_cmd_mps() : 0.0, moving ? cmd->carriage_vy_cmd_mps() : 0.0};
+  for (std::size_t w = 0; w < o.fz_N.size(); ++w) {
+    o.fz_N[w] = wh[w].fz_N();
+    o.defl_y_m[w] = f == nullptr ? kNaN : f->wheels()[w].deflection_y_m();
+    o.defl_x_m[w] = f == nullptr ? kNaN : f->wheels()[w].deflection_x_m();
+    o.tire_W[w].fx_N = f == nullptr ? kNaN : f->wheels()[w].fx_N();
+    o.tire_W[w].fy_N = f == nullptr ? kNaN : f->wheels()[w].fy_N();
+    o.tire_W[w].mz_Nm = f == nullptr ? kNaN : f->wheels()[w].mz_Nm();
+  }
 }
 
 }  // namespace
@@ -85,13 +127,18 @@ ExportSummary export_measurement(const std::string& mcap_path, const std::string
   const bool claw = first.claw_drive();
   const DriveMode drive = claw ? DriveMode::kClaw : DriveMode::kCommand;
 
-  std::vector<std::string> names = {"time_s",        "claw_x_m",       "claw_y_m",      "deck_roll_deg", "deck_pitch_deg",
-                                    "deck_mu",       "probe_fx_N",     "probe_fy_N",    "heading_deg",   "castor_deg",
-                                    "pos_x_m",       "pos_y_m",        "defl_left_y_m", "defl_right_y_m", "defl_tail_y_m",
-                                    "fz_left_N",     "fz_right_N",     "fz_tail_N"};
-  if (drive == DriveMode::kCommand) names.insert(names.end(), {"rsd_cmd_vx_mps", "rsd_cmd_vy_mps"});
-  OutputTable table(names);
+  // The measurement channels the batch run writes (channel catalogue), filled by the batch
+  // run's own accessors on the recorded state: the export equals the core's --out on them.
+  const measurement::Drive cat_drive = catalogue_drive(drive);
+  OutputTable table(measurement::run_measurement_columns(cat_drive));
+  std::vector<std::size_t> exported;
+  for (std::size_t i = 0; i < measurement::kChannelCount; ++i) {
+    const measurement::Channel& c = measurement::kChannels[i];
+    if (measurement::run_writes(c, cat_drive) && c.scope == measurement::Scope::kMeasurement) exported.push_back(i);
+  }
   std::vector<double> row;
+  std::vector<double> x;
+  ModelOutputs o;
   const double t0 = first.stamp().sim_time_s();
   const std::uint64_t step0 = first.stamp().step();
   sum.first_step = step0;
@@ -106,30 +153,10 @@ ExportSummary export_measurement(const std::string& mcap_path, const std::string
     const auto f_it = forces.find(k);
     const msg::TireForces* f = f_it == forces.end() ? nullptr : &f_it->second;
     if (f == nullptr) ++sum.missing_tire_answers;
-    auto tw = [&](std::size_t w, int) { return f == nullptr ? kNaN : f->wheels()[w].deflection_y_m(); };
-    const auto& wh = s.wheels();
-    row = {s.stamp().sim_time_s() - t0,
-           s.claw_x_m(),
-           s.claw_y_m(),
-           s.deck_roll_rad() * kDegPerRad,
-           s.deck_pitch_rad() * kDegPerRad,
-           wh[0].mu(),
-           s.probe_fx_N(),
-           s.probe_fy_N(),
-           s.heading_rad() * kDegPerRad,
-           wrap_deg(s.castor_rad() * kDegPerRad),
-           s.x_m(),
-           s.y_m(),
-           tw(0, 3),
-           tw(1, 3),
-           tw(2, 3),
-           wh[0].fz_N(),
-           wh[1].fz_N(),
-           wh[2].fz_N()};
-    if (drive == DriveMode::kCommand) {
-      row.push_back(cmd ? (cmd->hold() || cmd->emergency_stop() ? 0.0 : cmd->carriage_vx_cmd_mps()) : 0.0);
-      row.push_back(cmd ? (cmd->hold() || cmd->emergency_stop() ? 0.0 : cmd->carriage_vy_cmd_mps()) : 0.0);
-    }
+    recorded_sample(s, f, cmd, x, o);
+    row.clear();
+    row.push_back(s.stamp().sim_time_s() - t0);
+    for (const std::size_t i : exported) row.push_back(channel_value(i, x.data(), o));
     table.append_row(row);
     sum.last_step = k;
   }
@@ -158,7 +185,7 @@ ExportSummary export_measurement(const std::string& mcap_path, const std::string
   const PreparedRun prepared = prepare_run(sc, ro);
   RunInfo info = make_run_info(sc, prepared, ro);
   info.drive = claw ? "claw" : "command";
-  if (!claw) info.inputs = {"rsd_cmd_vx_mps", "rsd_cmd_vy_mps", "deck_roll_deg", "deck_pitch_deg", "deck_mu"};
+  info.inputs = measurement::run_input_columns(cat_drive);
   info.heading_deg = first.heading_rad() * kDegPerRad;
   info.castor_deg = first.castor_rad() * kDegPerRad;
   info.claw_x_m = first.claw_x_m();

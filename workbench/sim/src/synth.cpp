@@ -13,6 +13,7 @@
 #include "deckhand/sim_core/effects/effect_set.hpp"
 #include "deckhand/sim_core/effects/switch_spec.hpp"
 #include "deckhand/config/plausible.hpp"
+#include "deckhand/measurement/channel_catalogue.hpp"
 #include "deckhand/sim_core/io/vehicle_file.hpp"
 #include "deckhand/tire_io/tire_loader.hpp"
 #include "deckhand/workbench/sim_runner.hpp"
@@ -123,38 +124,43 @@ void check_config(const SynthConfig& c) {
     }
   }
   const auto channel_of = [](const std::string& column) -> const ChannelInfo* {
-    const auto us = column.rfind('_');
-    return find_channel(column == "deck_mu" || us == std::string::npos ? column : column.substr(0, us));
+    return find_channel(measurement::split_column(column).channel);
   };
+  using measurement::Dimension;
   for (const auto& [col, sigma] : c.noise) {
     const ChannelInfo* info = channel_of(col);
     if (info == nullptr) throw std::invalid_argument("synth: noise: unknown channel column '" + col + "'");
     if (sigma == 0.0 && !c.noise_in_sidecar) continue;  // noise-free and not stated: fine
-    const Quantity q = info->dimension == Dimension::Force    ? Quantity::kNoiseForce_N
-                       : info->dimension == Dimension::Angle  ? Quantity::kNoiseAngle_deg
-                       : info->dimension == Dimension::Length ? Quantity::kNoiseLength_m
-                       : info->dimension == Dimension::Torque ? Quantity::kNoiseTorque_Nm
-                                                              : Quantity::kNoiseSpeed_mps;
+    const Dimension d = measurement::dimension(*info);
+    const Quantity q = d == Dimension::kForce    ? Quantity::kNoiseForce_N
+                       : d == Dimension::kAngle  ? Quantity::kNoiseAngle_deg
+                       : d == Dimension::kLength ? Quantity::kNoiseLength_m
+                       : d == Dimension::kTorque ? Quantity::kNoiseTorque_Nm
+                                                 : Quantity::kNoiseSpeed_mps;
     require(q, sigma, "noise of " + col + (sigma == 0.0 ? " (0 only with the noise kept out of the sidecar)" : ""));
   }
   for (const auto& [col, sigma] : c.input_noise) {
     const ChannelInfo* info = channel_of(col);
-    if (info == nullptr || !info->is_input) throw std::invalid_argument("synth: input noise: '" + col + "' is not an input column");
-    const Quantity q = info->dimension == Dimension::Angle    ? Quantity::kNoiseAngle_deg
-                       : info->dimension == Dimension::Length ? Quantity::kNoiseLength_m
-                       : info->dimension == Dimension::Torque ? Quantity::kNoiseTorque_Nm
-                                                              : Quantity::kNoiseSpeed_mps;
+    if (info == nullptr || info->role == measurement::Role::kOutput) {
+      throw std::invalid_argument("synth: input noise: '" + col + "' is not an input column");
+    }
+    const Dimension d = measurement::dimension(*info);
+    const Quantity q = d == Dimension::kAngle    ? Quantity::kNoiseAngle_deg
+                       : d == Dimension::kLength ? Quantity::kNoiseLength_m
+                       : d == Dimension::kTorque ? Quantity::kNoiseTorque_Nm
+                                                 : Quantity::kNoiseSpeed_mps;
     require(q, sigma, "input noise of " + col);
   }
   require(Quantity::kDeckAngle_deg, c.deck_heel_deg, "deck heel");
   for (const auto& [col, b] : c.bias) {
     const ChannelInfo* info = channel_of(col);
     if (info == nullptr) throw std::invalid_argument("synth: bias: unknown channel column '" + col + "'");
-    const Quantity q = info->dimension == Dimension::Force    ? Quantity::kForce_N
-                       : info->dimension == Dimension::Angle  ? Quantity::kAngle_deg
-                       : info->dimension == Dimension::Length ? Quantity::kDeflection_m
-                       : info->dimension == Dimension::Torque ? Quantity::kTorque_Nm
-                                                              : Quantity::kSpeed_mps;
+    const Dimension d = measurement::dimension(*info);
+    const Quantity q = d == Dimension::kForce    ? Quantity::kForce_N
+                       : d == Dimension::kAngle  ? Quantity::kAngle_deg
+                       : d == Dimension::kLength ? Quantity::kDeflection_m
+                       : d == Dimension::kTorque ? Quantity::kTorque_Nm
+                                                 : Quantity::kSpeed_mps;
     require(q, b, "bias of " + col);
   }
 }
@@ -167,10 +173,10 @@ double default_noise_sigma(const std::string& column) {
   if (info == nullptr) throw std::invalid_argument("synth: unknown channel column '" + column + "'");
   if (info->name.substr(0, 4) == "defl") return kDefaultDeflectionNoise_m;
   if (info->name.substr(0, 2) == "fz") return kDefaultLoadNoise_N;
-  switch (info->dimension) {
-    case Dimension::Force: return kDefaultForceNoise_N;
-    case Dimension::Angle: return kDefaultAngleNoise_deg;
-    case Dimension::Length: return kDefaultPositionNoise_m;
+  switch (measurement::dimension(*info)) {
+    case measurement::Dimension::kForce: return kDefaultForceNoise_N;
+    case measurement::Dimension::kAngle: return kDefaultAngleNoise_deg;
+    case measurement::Dimension::kLength: return kDefaultPositionNoise_m;
     default: throw std::invalid_argument("synth: no default noise for '" + column + "'");
   }
 }
@@ -238,11 +244,10 @@ SynthResult synthesize(const SynthConfig& cfg) {
 
   // Inputs from the schedule (noise-free). The stated deck mu is the scenario's.
   auto add_channel = [&](const std::string& column, std::vector<double> values, bool input) {
-    const auto us = column.rfind('_');
-    const std::string ch = column == "deck_mu" ? column : column.substr(0, us);
+    const std::string ch = measurement::split_column(column).channel;
     const ChannelInfo* info = find_channel(ch);
     if (info == nullptr) throw std::invalid_argument("synth: unknown channel column '" + column + "'");
-    m.channels.push_back({column, ch, std::string(info->canonical_unit), std::move(values)});
+    m.channels.push_back({column, ch, std::string(info->unit), std::move(values)});
     if (input) side.inputs.push_back(column);
   };
   auto input_column = [&](const std::string& column, auto get) {
@@ -307,7 +312,11 @@ SynthResult synthesize(const SynthConfig& cfg) {
   for (const auto& col : cfg.outputs) {
     const auto it = truth.channels.find(col);
     if (it == truth.channels.end()) throw std::invalid_argument("synth: the model has no output column '" + col + "'");
-    const bool angle = col == "castor_deg" || col == "heading_deg";
+    // Circular channels (catalogue) are interpolated unwrapped; a channel the catalogue logs
+    // wrapped (castor) is wrapped again, the others only with wrap_heading.
+    const measurement::Channel* info = measurement::find_column(col);
+    const bool angle = info != nullptr && measurement::is_circular(*info);
+    const bool wrap = angle && (info->angle == measurement::Angle::kWrapped || cfg.wrap_heading);
     const std::vector<double> y = angle ? unwrap_deg(it->second) : it->second;
     const double sigma = cfg.noise.count(col) ? cfg.noise.at(col) : default_noise_sigma(col);
     const double b = cfg.bias.count(col) ? cfg.bias.at(col) : 0.0;
@@ -317,7 +326,7 @@ SynthResult synthesize(const SynthConfig& cfg) {
       while (j < t_out.size() && t_out[j] < t[i] - kSameTime_s) ++j;
       if (j == t_out.size() || std::abs(t_out[j] - t[i]) > kSameTime_s) continue;  // an input-only row
       v[i] = interp(tt, y, t[i]) + b + sigma * rng();
-      if (col == "castor_deg" || (col == "heading_deg" && cfg.wrap_heading)) v[i] = wrap180(v[i]);
+      if (wrap) v[i] = wrap180(v[i]);
     }
     add_channel(col, std::move(v), false);
     if (cfg.noise_in_sidecar) side.noise[col] = sigma;

@@ -1,5 +1,5 @@
-// Circular angle channels (heading, castor, deck roll/pitch: every channel whose dimension in
-// measurement.hpp is an angle). Values in degrees. A logger wraps them (castor to (-180, 180]),
+// Circular angle channels (heading, castor, deck roll/pitch: every channel the channel catalogue,
+// measurement/channel_catalogue.hpp, marks as an angle on the circle). Values in degrees. A logger wraps them (castor to (-180, 180]),
 // so they are interpolated on the unwrapped angle and compared on the circle. The measured
 // series is unwrapped in time and moved by whole turns onto the model's branch (the median
 // difference within (-180, 180]); the error is the difference to that. Sample by sample this
@@ -13,7 +13,7 @@
 
 namespace deckhand::workbench {
 
-// True if `column` (canonical, e.g. "castor_deg") is a channel of angle dimension.
+// True if `column` (canonical, e.g. "castor_deg") is a circular channel of the catalogue.
 bool is_angle_column(std::string_view column);
 
 // a wrapped to (-180, 180] degrees.

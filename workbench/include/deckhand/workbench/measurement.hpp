@@ -28,6 +28,8 @@
 #include <string_view>
 #include <vector>
 
+#include "deckhand/measurement/channel_catalogue.hpp"
+
 namespace deckhand::workbench {
 
 // A measurement file problem: file, 1-based line (0 = whole file) and 1-based CSV column
@@ -47,18 +49,15 @@ class MeasurementError : public std::runtime_error {
   std::string reason_;
 };
 
-// Physical dimension of a channel; decides which unit suffixes fit it.
-enum class Dimension { Length, Speed, Force, Torque, Angle, AngleRate, Time, Dimensionless };
+// A channel a measurement may carry: the measurement channels (Scope::kMeasurement) of the
+// channel catalogue (measurement/include/deckhand/measurement/channel_catalogue.hpp), with their
+// canonical unit (the one the channel is stored in, "" = dimensionless), role and range.
+using ChannelInfo = measurement::Channel;
 
-struct ChannelInfo {
-  std::string_view name;            // e.g. "probe_fy"
-  Dimension dimension;
-  std::string_view canonical_unit;  // unit the channel is stored in ("" = dimensionless)
-  bool is_input;                    // input role in docs/measurement_format.md (drives the model)
-};
-
-// The channels of docs/measurement_format.md. nullptr if `channel` is unknown.
+// The measurement channels of the catalogue, by name. nullptr if `channel` is not one
+// (unknown, or a column only a run writes, such as spin_left_radps).
 const ChannelInfo* find_channel(std::string_view channel);
+// The measurement channels, in catalogue order.
 const std::vector<ChannelInfo>& known_channels();
 
 // The column name of a channel in its canonical unit: "probe_fy" -> "probe_fy_N".
