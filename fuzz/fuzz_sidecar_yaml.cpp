@@ -15,7 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const std::vector<std::string> kColumns = [] {
     std::vector<std::string> v;
     for (const auto& c : deckhand::measurement::kChannels) {
-      if (c.scope == deckhand::measurement::Scope::kMeasurement) v.push_back(deckhand::measurement::column_name(c));
+      if (c.scope == deckhand::measurement::Scope::kMeasured) v.push_back(deckhand::measurement::column_name(c));
     }
     return v;
   }();

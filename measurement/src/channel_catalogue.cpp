@@ -67,7 +67,7 @@ std::vector<std::string> run_columns(Drive drive) {
 std::vector<std::string> run_measurement_columns(Drive drive) {
   std::vector<std::string> n = {std::string(kTimeColumn)};
   for (const Channel& c : kChannels) {
-    if (run_writes(c, drive) && c.scope == Scope::kMeasurement) n.push_back(column_name(c));
+    if (run_writes(c, drive) && c.scope == Scope::kMeasured) n.push_back(column_name(c));
   }
   return n;
 }

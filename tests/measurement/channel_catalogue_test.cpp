@@ -34,7 +34,7 @@ TEST(ChannelCatalogue, MeasurementChannelsUseTheFormatsUnits) {
   // the dimensionless deck friction column has no suffix.
   const std::set<std::string> format_units = {"m", "mps", "N", "Nm", "deg", "degps", ""};
   for (const Channel& c : kChannels) {
-    if (c.scope != Scope::kMeasurement) continue;
+    if (c.scope != Scope::kMeasured) continue;
     EXPECT_TRUE(format_units.count(std::string(c.unit))) << c.name << " unit '" << c.unit << "'";
   }
 }
@@ -50,7 +50,9 @@ TEST(ChannelCatalogue, EachRangeIsInTheChannelsUnit) {
 
 TEST(ChannelCatalogue, OnlyDegreeChannelsAreCircular) {
   for (const Channel& c : kChannels) {
-    if (is_circular(c)) EXPECT_EQ(c.unit, "deg") << c.name;
+    if (is_circular(c)) {
+      EXPECT_EQ(c.unit, "deg") << c.name;
+    }
     EXPECT_EQ(is_circular(c), dimension(c) == Dimension::kAngle) << c.name;
   }
   EXPECT_EQ(find_channel("castor")->angle, Angle::kWrapped);  // the format: wrapped to (-180, 180]
@@ -105,7 +107,7 @@ TEST(ChannelCatalogue, MatchesTheFormatsChannelTable) {
   ASSERT_FALSE(table.empty()) << "no channel table in docs/measurement_format.md";
   std::set<std::string> measured;
   for (const Channel& c : kChannels) {
-    if (c.scope != Scope::kMeasurement) continue;
+    if (c.scope != Scope::kMeasured) continue;
     const std::string name(c.name);
     measured.insert(name);
     ASSERT_TRUE(table.count(name)) << name << " is not in the format's table";
@@ -129,7 +131,7 @@ TEST(ChannelCatalogue, RunColumnsAreTimeThenTheWrittenChannelsInOrder) {
     EXPECT_EQ(cols[0], kTimeColumn);
     std::size_t k = 1;
     for (const Channel& c : kChannels) {
-      if (c.batch == Batch::kNotWritten || (c.role == Role::kCommandInput && d == Drive::kClaw)) continue;
+      if (c.batch == Batch::kSkipped || (c.role == Role::kCommandInput && d == Drive::kClaw)) continue;
       ASSERT_LT(k, cols.size());
       EXPECT_EQ(cols[k++], column_name(c));
     }
@@ -138,7 +140,7 @@ TEST(ChannelCatalogue, RunColumnsAreTimeThenTheWrittenChannelsInOrder) {
     const auto meas = run_measurement_columns(d);
     std::vector<std::string> expected;
     for (const auto& col : cols) {
-      if (col == kTimeColumn || find_column(col)->scope == Scope::kMeasurement) expected.push_back(col);
+      if (col == kTimeColumn || find_column(col)->scope == Scope::kMeasured) expected.push_back(col);
     }
     EXPECT_EQ(meas, expected);
   }

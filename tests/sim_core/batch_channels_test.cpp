@@ -98,7 +98,9 @@ TEST(BatchChannels, RowHoldsEachColumnsQuantityInItsUnit) {
     EXPECT_EQ(at("fy_right_N"), -400.0);
     EXPECT_EQ(at("mz_tail_Nm"), 15.0);
     EXPECT_EQ(at("spin_tail_radps"), s.x[kSpinTail]);
-    if (d == DriveMode::kCommand) EXPECT_EQ(at("rsd_cmd_vy_mps"), -0.4);
+    if (d == DriveMode::kCommand) {
+      EXPECT_EQ(at("rsd_cmd_vy_mps"), -0.4);
+    }
   }
 }
 

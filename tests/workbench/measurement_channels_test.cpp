@@ -24,7 +24,7 @@ namespace {
 std::vector<std::string> measurement_columns() {
   std::vector<std::string> v;
   for (const auto& c : cat::kChannels) {
-    if (c.scope == cat::Scope::kMeasurement) v.push_back(cat::column_name(c));
+    if (c.scope == cat::Scope::kMeasured) v.push_back(cat::column_name(c));
   }
   return v;
 }
@@ -55,7 +55,7 @@ TEST(MeasurementChannels, ReaderAcceptsEveryMeasurementChannelInItsUnit) {
 
 TEST(MeasurementChannels, CircularChannelsAlsoReadInRadians) {
   for (const auto& c : cat::kChannels) {
-    if (c.scope != cat::Scope::kMeasurement || !cat::is_circular(c)) continue;
+    if (c.scope != cat::Scope::kMeasured || !cat::is_circular(c)) continue;
     const wb::Measurement m =
         wb::parse_measurement_csv("time_s," + std::string(c.name) + "_rad\n0,0\n0.1,0.01\n", "rad.csv");
     ASSERT_EQ(m.channels.size(), 1u) << c.name;
@@ -66,7 +66,7 @@ TEST(MeasurementChannels, CircularChannelsAlsoReadInRadians) {
 
 TEST(MeasurementChannels, ReaderRefusesAValueBeyondTheCataloguesRange) {
   for (const auto& c : cat::kChannels) {
-    if (c.scope != cat::Scope::kMeasurement) continue;
+    if (c.scope != cat::Scope::kMeasured) continue;
     const double beyond = 2.0 * deckhand::config::info(c.range).max;
     const std::string col = cat::column_name(c);
     try {

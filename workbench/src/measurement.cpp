@@ -34,7 +34,7 @@ std::string locate(const std::string& file, int line, int column) {
 const std::vector<ChannelInfo> kChannels = [] {
   std::vector<ChannelInfo> v;
   for (const auto& c : measurement::kChannels) {
-    if (c.scope == measurement::Scope::kMeasurement) v.push_back(c);
+    if (c.scope == measurement::Scope::kMeasured) v.push_back(c);
   }
   return v;
 }();
@@ -137,7 +137,7 @@ const std::vector<ChannelInfo>& known_channels() { return kChannels; }
 
 const ChannelInfo* find_channel(std::string_view channel) {
   const ChannelInfo* c = measurement::find_channel(channel);
-  return c != nullptr && c->scope == measurement::Scope::kMeasurement ? c : nullptr;
+  return c != nullptr && c->scope == measurement::Scope::kMeasured ? c : nullptr;
 }
 
 std::string canonical_column(const ChannelInfo& info) { return measurement::column_name(info); }

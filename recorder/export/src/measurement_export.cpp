@@ -134,7 +134,7 @@ ExportSummary export_measurement(const std::string& mcap_path, const std::string
   std::vector<std::size_t> exported;
   for (std::size_t i = 0; i < measurement::kChannelCount; ++i) {
     const measurement::Channel& c = measurement::kChannels[i];
-    if (measurement::run_writes(c, cat_drive) && c.scope == measurement::Scope::kMeasurement) exported.push_back(i);
+    if (measurement::run_writes(c, cat_drive) && c.scope == measurement::Scope::kMeasured) exported.push_back(i);
   }
   std::vector<double> row;
   std::vector<double> x;

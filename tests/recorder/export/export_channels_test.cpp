@@ -147,7 +147,7 @@ Csv record_and_export(bool claw, const std::string& stem) {
 std::vector<std::string> catalogue_export_columns(measurement::Drive d) {
   std::vector<std::string> v = {"time_s"};
   for (const auto& c : measurement::kChannels) {
-    if (c.scope == measurement::Scope::kMeasurement && measurement::run_writes(c, d)) {
+    if (c.scope == measurement::Scope::kMeasured && measurement::run_writes(c, d)) {
       v.push_back(measurement::column_name(c));
     }
   }

@@ -44,12 +44,12 @@ enum class Angle : std::uint8_t {
 
 // Who reads the channel.
 enum class Scope : std::uint8_t {
-  kMeasurement,  // a channel of docs/measurement_format.md: the measurement reader knows it
-  kRunOnly,      // written by `deckhand run` for inspection; a measurement reader ignores it
+  kMeasured,  // a channel of docs/measurement_format.md: the measurement reader knows it
+  kRunOnly,   // written by `deckhand run` for inspection; a measurement reader ignores it
 };
 
 // Whether the batch run (sim_core/batch) writes the column.
-enum class Batch : std::uint8_t { kWritten, kNotWritten };
+enum class Batch : std::uint8_t { kWritten, kSkipped };
 
 // How the model is driven (docs/measurement_format.md sidecar `drive`).
 enum class Drive : std::uint8_t { kClaw, kCommand };
@@ -58,43 +58,48 @@ enum class Drive : std::uint8_t { kClaw, kCommand };
 enum class Dimension : std::uint8_t { kLength, kSpeed, kForce, kTorque, kAngle, kAngleRate, kDimensionless };
 
 // clang-format off
-// X(name, unit, role, angle, scope, range, batch, accessor) -- in the batch run's column order.
-#define DECKHAND_CHANNEL_CATALOGUE(X)                                                                                 \
-  X("claw_x",       "m",     kClawInput,    kNo,       kMeasurement, kPosition_m,      kWritten,    o.p_DK_D.x)        \
-  X("claw_y",       "m",     kClawInput,    kNo,       kMeasurement, kPosition_m,      kWritten,    o.p_DK_D.y)        \
-  X("deck_roll",    "deg",   kInput,        kCircular, kMeasurement, kDeckAngle_deg,   kWritten,    o.input.deck_roll_rad * kDegPerRad) \
-  X("deck_pitch",   "deg",   kInput,        kCircular, kMeasurement, kDeckAngle_deg,   kWritten,    o.input.deck_pitch_rad * kDegPerRad) \
-  X("deck_mu",      "",      kInput,        kNo,       kMeasurement, kFriction,        kWritten,    o.input.mu)        \
-  X("brake_left",   "Nm",    kInput,        kNo,       kMeasurement, kTorque_Nm,       kNotWritten, o.input.brake_left_Nm) \
-  X("brake_right",  "Nm",    kInput,        kNo,       kMeasurement, kTorque_Nm,       kNotWritten, o.input.brake_right_Nm) \
-  X("probe_fx",     "N",     kOutput,       kNo,       kMeasurement, kForce_N,         kWritten,    o.f_probe_B.x)     \
-  X("probe_fy",     "N",     kOutput,       kNo,       kMeasurement, kForce_N,         kWritten,    o.f_probe_B.y)     \
-  X("heading",      "deg",   kOutput,       kCircular, kMeasurement, kAngle_deg,       kWritten,    x[kHeading] * kDegPerRad) \
-  X("castor",       "deg",   kOutput,       kWrapped,  kMeasurement, kAngle_deg,       kWritten,    wrap_deg(x[kCastor] * kDegPerRad)) \
-  X("pos_x",        "m",     kOutput,       kNo,       kMeasurement, kPosition_m,      kWritten,    x[kPosX])          \
-  X("pos_y",        "m",     kOutput,       kNo,       kMeasurement, kPosition_m,      kWritten,    x[kPosY])          \
-  X("defl_left_y",  "m",     kOutput,       kNo,       kMeasurement, kDeflection_m,    kWritten,    o.defl_y_m[kLeft]) \
-  X("defl_right_y", "m",     kOutput,       kNo,       kMeasurement, kDeflection_m,    kWritten,    o.defl_y_m[kRight]) \
-  X("defl_tail_y",  "m",     kOutput,       kNo,       kMeasurement, kDeflection_m,    kWritten,    o.defl_y_m[kTail]) \
-  X("fz_left",      "N",     kOutput,       kNo,       kMeasurement, kForce_N,         kWritten,    o.fz_N[kLeft])     \
-  X("fz_right",     "N",     kOutput,       kNo,       kMeasurement, kForce_N,         kWritten,    o.fz_N[kRight])    \
-  X("fz_tail",      "N",     kOutput,       kNo,       kMeasurement, kForce_N,         kWritten,    o.fz_N[kTail])     \
-  X("yaw_rate",     "degps", kOutput,       kNo,       kRunOnly,     kAngleRate_degps, kWritten,    x[kYawRate] * kDegPerRad) \
-  X("castor_rate",  "degps", kOutput,       kNo,       kRunOnly,     kAngleRate_degps, kWritten,    x[kCastorRate] * kDegPerRad) \
-  X("vel_x",        "mps",   kOutput,       kNo,       kRunOnly,     kSpeed_mps,       kWritten,    x[kVelX])          \
-  X("vel_y",        "mps",   kOutput,       kNo,       kRunOnly,     kSpeed_mps,       kWritten,    x[kVelY])          \
-  X("fx_left",      "N",     kOutput,       kNo,       kRunOnly,     kForce_N,         kWritten,    o.tire_W[kLeft].fx_N) \
-  X("fy_left",      "N",     kOutput,       kNo,       kRunOnly,     kForce_N,         kWritten,    o.tire_W[kLeft].fy_N) \
-  X("fx_right",     "N",     kOutput,       kNo,       kRunOnly,     kForce_N,         kWritten,    o.tire_W[kRight].fx_N) \
-  X("fy_right",     "N",     kOutput,       kNo,       kRunOnly,     kForce_N,         kWritten,    o.tire_W[kRight].fy_N) \
-  X("fx_tail",      "N",     kOutput,       kNo,       kRunOnly,     kForce_N,         kWritten,    o.tire_W[kTail].fx_N) \
-  X("fy_tail",      "N",     kOutput,       kNo,       kRunOnly,     kForce_N,         kWritten,    o.tire_W[kTail].fy_N) \
-  X("mz_tail",      "Nm",    kOutput,       kNo,       kRunOnly,     kTorque_Nm,       kWritten,    o.tire_W[kTail].mz_Nm) \
-  X("spin_left",    "radps", kOutput,       kNo,       kRunOnly,     kWheelSpin_radps, kWritten,    x[kSpinLeft])      \
-  X("spin_right",   "radps", kOutput,       kNo,       kRunOnly,     kWheelSpin_radps, kWritten,    x[kSpinRight])     \
-  X("spin_tail",    "radps", kOutput,       kNo,       kRunOnly,     kWheelSpin_radps, kWritten,    x[kSpinTail])      \
-  X("rsd_cmd_vx",   "mps",   kCommandInput, kNo,       kMeasurement, kSpeed_mps,       kWritten,    o.input.rsd_cmd_D.x) \
-  X("rsd_cmd_vy",   "mps",   kCommandInput, kNo,       kMeasurement, kSpeed_mps,       kWritten,    o.input.rsd_cmd_D.y)
+// X(name, unit, role, angle, scope, range, batch, accessor), in the batch run's column order; role,
+// angle, scope and batch are the enumerators below without their k (Role::kClawInput: ClawInput),
+// range a config::Quantity without its k (kPosition_m: Position_m).
+#define DECKHAND_CHANNEL_CATALOGUE(X)                                                                                  \
+  X("claw_x",       "m",     ClawInput,    No,       Measured, Position_m,      Written, o.p_DK_D.x)                   \
+  X("claw_y",       "m",     ClawInput,    No,       Measured, Position_m,      Written, o.p_DK_D.y)                   \
+  X("deck_roll",    "deg",   Input,        Circular, Measured, DeckAngle_deg,   Written,                               \
+    o.input.deck_roll_rad * kDegPerRad)                                                                                \
+  X("deck_pitch",   "deg",   Input,        Circular, Measured, DeckAngle_deg,   Written,                               \
+    o.input.deck_pitch_rad * kDegPerRad)                                                                               \
+  X("deck_mu",      "",      Input,        No,       Measured, Friction,        Written, o.input.mu)                   \
+  X("brake_left",   "Nm",    Input,        No,       Measured, Torque_Nm,       Skipped, o.input.brake_left_Nm)        \
+  X("brake_right",  "Nm",    Input,        No,       Measured, Torque_Nm,       Skipped, o.input.brake_right_Nm)       \
+  X("probe_fx",     "N",     Output,       No,       Measured, Force_N,         Written, o.f_probe_B.x)                \
+  X("probe_fy",     "N",     Output,       No,       Measured, Force_N,         Written, o.f_probe_B.y)                \
+  X("heading",      "deg",   Output,       Circular, Measured, Angle_deg,       Written, x[kHeading] * kDegPerRad)     \
+  X("castor",       "deg",   Output,       Wrapped,  Measured, Angle_deg,       Written,                               \
+    wrap_deg(x[kCastor] * kDegPerRad))                                                                                 \
+  X("pos_x",        "m",     Output,       No,       Measured, Position_m,      Written, x[kPosX])                     \
+  X("pos_y",        "m",     Output,       No,       Measured, Position_m,      Written, x[kPosY])                     \
+  X("defl_left_y",  "m",     Output,       No,       Measured, Deflection_m,    Written, o.defl_y_m[kLeft])            \
+  X("defl_right_y", "m",     Output,       No,       Measured, Deflection_m,    Written, o.defl_y_m[kRight])           \
+  X("defl_tail_y",  "m",     Output,       No,       Measured, Deflection_m,    Written, o.defl_y_m[kTail])            \
+  X("fz_left",      "N",     Output,       No,       Measured, Force_N,         Written, o.fz_N[kLeft])                \
+  X("fz_right",     "N",     Output,       No,       Measured, Force_N,         Written, o.fz_N[kRight])               \
+  X("fz_tail",      "N",     Output,       No,       Measured, Force_N,         Written, o.fz_N[kTail])                \
+  X("yaw_rate",     "degps", Output,       No,       RunOnly,  AngleRate_degps, Written, x[kYawRate] * kDegPerRad)     \
+  X("castor_rate",  "degps", Output,       No,       RunOnly,  AngleRate_degps, Written, x[kCastorRate] * kDegPerRad)  \
+  X("vel_x",        "mps",   Output,       No,       RunOnly,  Speed_mps,       Written, x[kVelX])                     \
+  X("vel_y",        "mps",   Output,       No,       RunOnly,  Speed_mps,       Written, x[kVelY])                     \
+  X("fx_left",      "N",     Output,       No,       RunOnly,  Force_N,         Written, o.tire_W[kLeft].fx_N)         \
+  X("fy_left",      "N",     Output,       No,       RunOnly,  Force_N,         Written, o.tire_W[kLeft].fy_N)         \
+  X("fx_right",     "N",     Output,       No,       RunOnly,  Force_N,         Written, o.tire_W[kRight].fx_N)        \
+  X("fy_right",     "N",     Output,       No,       RunOnly,  Force_N,         Written, o.tire_W[kRight].fy_N)        \
+  X("fx_tail",      "N",     Output,       No,       RunOnly,  Force_N,         Written, o.tire_W[kTail].fx_N)         \
+  X("fy_tail",      "N",     Output,       No,       RunOnly,  Force_N,         Written, o.tire_W[kTail].fy_N)         \
+  X("mz_tail",      "Nm",    Output,       No,       RunOnly,  Torque_Nm,       Written, o.tire_W[kTail].mz_Nm)        \
+  X("spin_left",    "radps", Output,       No,       RunOnly,  WheelSpin_radps, Written, x[kSpinLeft])                 \
+  X("spin_right",   "radps", Output,       No,       RunOnly,  WheelSpin_radps, Written, x[kSpinRight])                \
+  X("spin_tail",    "radps", Output,       No,       RunOnly,  WheelSpin_radps, Written, x[kSpinTail])                 \
+  X("rsd_cmd_vx",   "mps",   CommandInput, No,       Measured, Speed_mps,       Written, o.input.rsd_cmd_D.x)          \
+  X("rsd_cmd_vy",   "mps",   CommandInput, No,       Measured, Speed_mps,       Written, o.input.rsd_cmd_D.y)
 // clang-format on
 
 struct Channel {
@@ -108,7 +113,7 @@ struct Channel {
 };
 
 #define DECKHAND_CHANNEL_SPEC(name, unit, role, angle, scope, range, batch, accessor) \
-  Channel{name, unit, Role::role, Angle::angle, Scope::scope, config::Quantity::range, Batch::batch},
+  Channel{name, unit, Role::k##role, Angle::k##angle, Scope::k##scope, config::Quantity::k##range, Batch::k##batch},
 inline constexpr Channel kChannels[] = {DECKHAND_CHANNEL_CATALOGUE(DECKHAND_CHANNEL_SPEC)};
 #undef DECKHAND_CHANNEL_SPEC
 inline constexpr std::size_t kChannelCount = sizeof(kChannels) / sizeof(kChannels[0]);

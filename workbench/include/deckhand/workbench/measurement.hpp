@@ -49,7 +49,7 @@ class MeasurementError : public std::runtime_error {
   std::string reason_;
 };
 
-// A channel a measurement may carry: the measurement channels (Scope::kMeasurement) of the
+// A channel a measurement may carry: the measurement channels (Scope::kMeasured) of the
 // channel catalogue (measurement/include/deckhand/measurement/channel_catalogue.hpp), with their
 // canonical unit (the one the channel is stored in, "" = dimensionless), role and range.
 using ChannelInfo = measurement::Channel;
