@@ -144,7 +144,8 @@ TEST(ChannelCatalogue, RunColumnsAreTimeThenTheWrittenChannelsInOrder) {
     }
     EXPECT_EQ(meas, expected);
   }
-  EXPECT_EQ(std::count(run_columns(Drive::kClaw).begin(), run_columns(Drive::kClaw).end(), "rsd_cmd_vx_mps"), 0);
+  const auto claw = run_columns(Drive::kClaw);
+  EXPECT_EQ(std::count(claw.begin(), claw.end(), "rsd_cmd_vx_mps"), 0);
 }
 
 TEST(ChannelCatalogue, RunInputsAreTheDrivesOwnFirst) {

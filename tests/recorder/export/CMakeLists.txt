@@ -9,6 +9,6 @@ deckhand_add_recorder_system_test(record_export_test
 # The export's columns are the channel catalogue's (a recording written in the test, no DDS).
 deckhand_add_test(record_export_channels_test
   SOURCES export_channels_test.cpp
-  DEPS deckhand::record_export deckhand::mcap deckhand::idl
+  DEPS deckhand::record_export deckhand::measurement deckhand::mcap deckhand::idl
   LABELS recorder
 )
