@@ -229,6 +229,12 @@ Screened screen(const Candidate& c, const Eigen::VectorXd& r0, const DiagnoseOpt
   so.num_threads = 1;
   so.function_tolerance = 1e-6;
   so.parameter_tolerance = 1e-8;
+  // With bounds, Ceres follows each trust-region step with a projected Armijo line search. Its
+  // default cubic interpolation evaluates the gradient at every trial, i.e. the whole
+  // finite-difference Jacobian (k + 1 simulations per trial: 62 trials in 15 iterations of the
+  // turn_slip add were 93 % of its simulations); quadratic interpolation needs the cost only
+  // (one simulation per trial), the same Armijo search otherwise.
+  so.line_search_interpolation_type = ceres::QUADRATIC;
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
   res.fit_ok = summary.IsSolutionUsable();
