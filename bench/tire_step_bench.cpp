@@ -3,7 +3,8 @@
 // the tire service does per wheel per frame.
 //   build/bench/tire_bench --benchmark_min_time=0.5
 // Instruction counts (perf stat has no hardware counters on this VM): valgrind --tool=callgrind
-//   --toggle-collect='*ContactPointTransientModel::advance*' build/bench/tire_bench --benchmark_filter=WheelStep/mf_turn
+//   --toggle-collect='*ContactPointTransientModel::advance*' build/bench/tire_bench
+//   --benchmark_filter='WheelStep/mf_turn_slip_transient/iterations' (4096 steps: divide by the calls of advance)
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -48,7 +49,9 @@ BENCHMARK_CAPTURE(BM_SteadyState, brush, "brush", false);
 BENCHMARK_CAPTURE(BM_SteadyState, brush_turn_slip, "brush", true);
 
 // One wheel step at 1 kHz: a castor-like manoeuvre (slip and swivel varying every step).
-void BM_WheelStep(benchmark::State& state, bool turn_slip) {
+// held_load: the caller keeps the load characteristics between steps (LoadCharacteristicsCache;
+// Fz and mu are constant here, as between a wheel step and its sensitivity probes).
+void BM_WheelStep(benchmark::State& state, bool turn_slip, bool held_load) {
   const auto steady = make_steady_state_model("mf", main_tire());
   const auto transient = make_transient_model(*steady, main_tire());
   TransientOptions opt;
@@ -71,14 +74,23 @@ void BM_WheelStep(benchmark::State& state, bool turn_slip) {
     k.yaw_rate_radps = 0.2 * std::sin(0.9 * t);
   }
   std::size_t i = 0;
+  LoadCharacteristicsCache cache;
   for (auto _ : state) {
-    transient->advance(x, kin[i], opt, dt_s, out);
+    if (held_load) {
+      transient->advance(x, kin[i], opt, dt_s, out, cache);
+    } else {
+      transient->advance(x, kin[i], opt, dt_s, out);
+    }
     benchmark::DoNotOptimize(out);
     if (++i == kSamples) i = 0;
   }
 }
-BENCHMARK_CAPTURE(BM_WheelStep, mf_transient, false);
-BENCHMARK_CAPTURE(BM_WheelStep, mf_turn_slip_transient, true);
+BENCHMARK_CAPTURE(BM_WheelStep, mf_transient, false, false);
+BENCHMARK_CAPTURE(BM_WheelStep, mf_turn_slip_transient, true, false);
+BENCHMARK_CAPTURE(BM_WheelStep, mf_turn_slip_transient_held_load, true, true);
+// One pass over the manoeuvre (fixed work, for instruction counts: callgrind of .../iterations:4096).
+BENCHMARK_CAPTURE(BM_WheelStep, mf_turn_slip_transient, true, false)->Iterations(4096);
+BENCHMARK_CAPTURE(BM_WheelStep, mf_turn_slip_transient_held_load, true, true)->Iterations(4096);
 
 // Load reference: 16 std::atan calls (about what one wheel step makes). On this shared machine
 // absolute times drift with the load; the ratio WheelStep / AtanReference of one run does not.

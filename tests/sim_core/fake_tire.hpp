@@ -105,7 +105,7 @@ class FakeTransientTire final : public tire_model::TransientTireModel {
     out.force.mz_Nm = -p.trail_m * out.force.fy_N;
   }
   void advance(tire_model::TransientState&, const tire_model::ContactKinematics&, const tire_model::TransientOptions&,
-               double, tire_model::TransientOutput&) const override {}
+               double, tire_model::TransientOutput&, tire_model::LoadCharacteristicsCache&) const override {}
   const tire_model::SteadyStateModel& steady_state() const override { return steady_; }
 
  private:

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "deckhand/tire_io/tir_magic_formula.hpp"
 #include "deckhand/tire_model/magic_formula.hpp"
@@ -681,6 +682,43 @@ TEST(TransientTireWithMagicFormula, StandstillJacobianIsContinuousThroughSliding
   const double x1 = max_neighbour_jump(x_rate, -0.02, 0.02, 400);
   const double x4 = max_neighbour_jump(x_rate, -0.02, 0.02, 1600);
   EXPECT_LE(x4 * kMinJumpShrink, x1) << x1 << " " << x4;
+}
+
+// The caller's load-characteristics cache is an optimisation only: steps sharing one cache across
+// changing loads, friction, load-sensitivity switch and two different tires (a stale entry of any
+// key would show) give exactly the uncached steps' forces and states.
+TEST(TransientTire, LoadCharacteristicsCacheGivesExactlyTheUncachedStep) {
+  Fixture a;
+  TireProperties pb = seahawk_main_properties();
+  pb.nominal_load_N *= 1.3;
+  Fixture b(pb);
+  TransientOptions o;
+  o.steady.turn_slip = true;
+  LoadCharacteristicsCache cache, cache_b;   // a always uses `cache`; b takes it over every 10th step
+  TransientState sa_cached, sa, sb_cached, sb;
+  bool tires_differ = false;
+  for (int i = 0; i < 400; ++i) {
+    ContactKinematics k = a.rolling(2.0, 6.0 * kDeg * std::sin(0.05 * i), 0.03 * std::cos(0.07 * i));
+    k.fz_N = a.fz0() * (i % 50 < 25 ? 1.0 : 0.6 + 0.004 * (i % 7));   // held, then changing every step
+    k.mu = a.mu0() * (i % 80 < 40 ? 1.0 : 0.7);
+    k.yaw_rate_radps = 0.3 * std::sin(0.03 * i);
+    o.steady.load_sensitivity = i % 120 < 60;
+    TransientOutput oa_cached, oa, ob_cached, ob;
+    a.model->advance(sa_cached, k, o, 1e-3, oa_cached, cache);
+    a.model->advance(sa, k, o, 1e-3, oa);
+    b.model->advance(sb_cached, k, o, 1e-3, ob_cached, i % 10 == 0 ? cache : cache_b);   // same keys, other tire
+    b.model->advance(sb, k, o, 1e-3, ob);
+    for (const auto& [cached, plain] : {std::pair{oa_cached, oa}, std::pair{ob_cached, ob}}) {
+      ASSERT_EQ(cached.force.fx_N, plain.force.fx_N) << i;
+      ASSERT_EQ(cached.force.fy_N, plain.force.fy_N) << i;
+      ASSERT_EQ(cached.force.mz_Nm, plain.force.mz_Nm) << i;
+      ASSERT_EQ(cached.relaxation_length_y_m, plain.relaxation_length_y_m) << i;
+    }
+    ASSERT_EQ(sa_cached.x, sa.x) << i;
+    ASSERT_EQ(sb_cached.x, sb.x) << i;
+    tires_differ = tires_differ || oa.force.fy_N != ob.force.fy_N;
+  }
+  EXPECT_TRUE(tires_differ);   // else the second tire could not catch a stale entry
 }
 
 }  // namespace

@@ -217,13 +217,15 @@ class ContactPointTransientModel final : public TransientTireModel {
   void derivatives(const TransientState& state, const ContactKinematics& kin, const TransientOptions& opt,
                    TransientState& state_dot, TransientOutput& out) const override {
     TransientState next;
-    compute(state, kin, opt, 0.0, next, state_dot, out);
+    LoadCharacteristicsCache cache;
+    compute(state, kin, opt, 0.0, next, state_dot, out, cache);
   }
 
+  using TransientTireModel::advance;
   void advance(TransientState& state, const ContactKinematics& kin, const TransientOptions& opt, double dt_s,
-               TransientOutput& out) const override {
+               TransientOutput& out, LoadCharacteristicsCache& cache) const override {
     TransientState next, rates;
-    compute(state, kin, opt, std::max(dt_s, 0.0), next, rates, out);
+    compute(state, kin, opt, std::max(dt_s, 0.0), next, rates, out, cache);
     state = next;
   }
 
@@ -402,8 +404,24 @@ class ContactPointTransientModel final : public TransientTireModel {
     r.slip = c.axis == Axis::kLateral ? sgn * th : r.tangent;
   }
 
+  // The pure-slip characteristics at (fz, mu): the cache's entry if it is this model's at exactly
+  // these keys, else computed and stored.
+  const SlipCharacteristics& characteristics(double fz, double mu, const SteadyStateOptions& pure,
+                                             LoadCharacteristicsCache& cache) const {
+    if (cache.model != &steady_ || cache.fz_N != fz || cache.mu != mu ||
+        cache.load_sensitivity != pure.load_sensitivity) {
+      cache.ch = steady_.characteristics(fz, mu, pure);
+      cache.model = &steady_;
+      cache.fz_N = fz;
+      cache.mu = mu;
+      cache.load_sensitivity = pure.load_sensitivity;
+    }
+    return cache.ch;
+  }
+
   void compute(const TransientState& s0, const ContactKinematics& kin, const TransientOptions& opt, double dt,
-               TransientState& s1, TransientState& rates, TransientOutput& out) const {
+               TransientState& s1, TransientState& rates, TransientOutput& out,
+               LoadCharacteristicsCache& cache) const {
     const double fz0 = p_.nominal_load_N > 0.0 ? p_.nominal_load_N : steady_.nominal_load_N();
     const double fz = std::max(kin.fz_N, 0.0);
     const double mu = std::max(kin.mu, 0.0);
@@ -417,7 +435,7 @@ class ContactPointTransientModel final : public TransientTireModel {
     SteadyStateOptions pure = opt.steady;
     pure.turn_slip = false;
     SlipCharacteristics ch;
-    if (loaded) ch = steady_.characteristics(fz, mu, pure);
+    if (loaded) ch = characteristics(fz, mu, pure, cache);
     const AxisCurve lat = make_axis(Axis::kLateral, p_.lateral.carcass_stiffness_N_per_m,
                                     ch.cornering_stiffness_N_per_rad, ch.peak_fy_N, ch.peak_alpha_rad,
                                     ch.peak_tan_alpha, loaded,

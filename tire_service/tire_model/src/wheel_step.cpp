@@ -68,11 +68,12 @@ ForceMoment steady_tire_force(const WheelTire& tire, const ContactKinematics& k,
 namespace {
 
 // The step without sensitivity: the force at the end of the frame, state advanced.
+// cache: the load characteristics shared by the step and its sensitivity probes (same Fz, mu).
 void plain_step(const WheelTire& tire, TransientState& state, const ContactKinematics& kin,
-                const TransientOptions& opt, double dt_s, WheelAnswer& a) {
+                const TransientOptions& opt, double dt_s, WheelAnswer& a, LoadCharacteristicsCache& cache) {
   if (tire.transient != nullptr) {
     TransientOutput out;
-    tire.transient->advance(state, kin, opt, dt_s, out);
+    tire.transient->advance(state, kin, opt, dt_s, out, cache);
     a.force = out.force;
     a.rolling_resistance_N = out.rolling_resistance_N;
     a.deflection_x_m = state.u_m();
@@ -99,7 +100,8 @@ WheelAnswer step_wheel(const WheelTire& tire, TransientState& state, const Conta
                        const TransientOptions& opt, double dt_s, bool with_sensitivity) {
   WheelAnswer answer;
   const TransientState start = state;
-  plain_step(tire, state, kin, opt, dt_s, answer);
+  LoadCharacteristicsCache cache;
+  plain_step(tire, state, kin, opt, dt_s, answer, cache);
   if (!with_sensitivity) return answer;
 
   const double re = std::max(tire.steady->effective_rolling_radius_m(kin.fz_N), 1e-3);
@@ -119,7 +121,7 @@ WheelAnswer step_wheel(const WheelTire& tire, TransientState& state, const Conta
       }
       TransientState s = start;
       WheelAnswer probe;
-      plain_step(tire, s, k, opt, dt_s, probe);
+      plain_step(tire, s, k, opt, dt_s, probe, cache);
       f[static_cast<std::size_t>(side)] = probe.force;
     }
     const double inv = 0.5 / h[static_cast<std::size_t>(j)];

@@ -79,6 +79,8 @@
 // Fz <= kUnloadedLoadFraction Fz0 (or mu = 0): no force; deflections relax (E with d_top = 0).
 // Cost: derivatives() evaluates characteristics() once, the pure-slip curve typically 1-3
 // times per deflected axis, and the combined steady model once; nothing is tabulated.
+// advance() with the caller's LoadCharacteristicsCache (transient_model.hpp) skips
+// characteristics() while (Fz, mu) stays exactly the cached pair (a wheel step's probes).
 // advance(): backward Euler per deflection (solved in the slip tangent S, so each iteration is
 // one pure-curve evaluation and no nested inversion), L-stable for the stiff cases (small
 // relaxation length near the limit, standstill sliding, load drop) at any dt; gamma_lag by the

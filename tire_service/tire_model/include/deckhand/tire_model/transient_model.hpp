@@ -51,6 +51,18 @@ struct TransientOutput {
                                         // a vehicle model takes it out of the wheel-spin torque again
 };
 
+// The pure-slip characteristics (stiffnesses, peaks) a transient model needs at one load and
+// friction, kept by the caller between steps at the same (Fz, mu): the sensitivity probes of a
+// wheel step (wheel_step.hpp) share them, as do steps at a held load. Caller-owned (one per wheel
+// and thread, no shared state); the model fills it on a miss. A default-constructed cache is empty.
+struct LoadCharacteristicsCache {
+  const void* model = nullptr;      // the steady model the entry belongs to (nullptr: empty)
+  double fz_N = 0.0;                // key: load and friction as the model clamps them, exactly
+  double mu = 0.0;
+  bool load_sensitivity = true;     // key: the steady option that changes the curves
+  SlipCharacteristics ch;           // steady_state().characteristics(fz_N, mu, pure-slip options)
+};
+
 class TransientTireModel {
  public:
   virtual ~TransientTireModel() = default;
@@ -64,8 +76,15 @@ class TransientTireModel {
 
   // Advance the state over dt with kinematics held constant (fixed-step update used by
   // the tire service; must be stable for the stiff standstill case at dt = 1 ms).
-  virtual void advance(TransientState& state, const ContactKinematics& kin,
-                       const TransientOptions& opt, double dt_s, TransientOutput& out) const = 0;
+  // The same with the caller's characteristics cache (bit-identical results; skips the
+  // characteristics when (Fz, mu) is the cached one).
+  void advance(TransientState& state, const ContactKinematics& kin, const TransientOptions& opt, double dt_s,
+               TransientOutput& out) const {
+    LoadCharacteristicsCache cache;
+    advance(state, kin, opt, dt_s, out, cache);
+  }
+  virtual void advance(TransientState& state, const ContactKinematics& kin, const TransientOptions& opt,
+                       double dt_s, TransientOutput& out, LoadCharacteristicsCache& cache) const = 0;
 
   virtual const SteadyStateModel& steady_state() const = 0;
 };
