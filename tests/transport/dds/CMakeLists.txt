@@ -21,12 +21,9 @@ deckhand_add_test(dds_tests
 target_compile_definitions(dds_tests PRIVATE
   DECKHAND_DDS_PROFILES_FILE="${DECKHAND_DDS_PROFILES_FILE}"
   FAST_DISCOVERY_SERVER="${FAST_DISCOVERY_SERVER}")
-# Separate binary: it replaces the global operator new to count allocations.
+# Separate binary: deckhand::allocation_counter replaces its global operator new / delete.
 deckhand_add_test(dds_alloc_tests
   SOURCES no_allocation_test.cpp
-  DEPS deckhand::dds
+  DEPS deckhand::dds deckhand::allocation_counter
   LABELS dds
 )
-# GCC 12 flags the replaced operator delete's free() as mismatched with the (replaced,
-# malloc-based) operator new: a false positive for replacement allocation functions.
-target_compile_options(dds_alloc_tests PRIVATE -Wno-mismatched-new-delete)

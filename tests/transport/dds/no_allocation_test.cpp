@@ -1,48 +1,36 @@
 // Real-time discipline: after start, the frame thread's DDS-facing calls -- offer() to a
 // PublishThread and poll()/take() on a ReaderThread -- never allocate, even while the
-// helper threads write and read real DDS samples. Counted by replacing the global operator
-// new (this binary only) with one that counts calls made on an armed thread.
+// helper threads write and read real DDS samples. Counted by deckhand::allocation_counter,
+// which replaces every form of the global operator new / delete of this binary (an own
+// replacement of only the plain and array forms let Fast DDS's nothrow new reach the
+// sanitizer's allocator and our delete free() it: alloc-dealloc-mismatch under ASan).
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <new>
 
 #include "dds_test_support.hpp"
 #include "deckhand/dds/publish_thread.hpp"
 #include "deckhand/dds/reader_thread.hpp"
-
-namespace {
-thread_local bool armed = false;
-thread_local std::size_t allocations = 0;
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (armed) ++allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "deckhand/test_support/allocation_counter.hpp"
 
 namespace {
 
 using namespace deckhand::dds;
 using deckhand::dds::testing::DdsTest;
 using deckhand::dds::testing::eventually;
+using deckhand::test_support::AllocationScope;
 using std::chrono::milliseconds;
 
 class NoAllocation : public DdsTest {};
 
 TEST_F(NoAllocation, CountingWorks) {  // the instrument itself can fail
-  armed = true;
-  void* p = ::operator new(16);  // a direct call: not subject to new-expression elision
-  armed = false;
+  AllocationScope scope;
+  void* p = ::operator new(16);  // direct calls: not subject to new-expression elision
+  void* q = ::operator new(16, std::nothrow);  // the form of Fast DDS's payload pool
+  const auto counted = scope.count();
+  ::operator delete(q);
   ::operator delete(p);
-  EXPECT_EQ(allocations, 1u);
-  allocations = 0;
+  EXPECT_EQ(counted, 2u);
 }
 
 TEST_F(NoAllocation, FrameThreadOfferAndPollDoNotAllocate) {
@@ -62,15 +50,17 @@ TEST_F(NoAllocation, FrameThreadOfferAndPollDoNotAllocate) {
   h.process("sim_core_with_a_process_name_longer_than_any_small_string_buf");
   deckhand::msg::VehicleState received;
   std::size_t polled = 0;
-  allocations = 0;
+  std::uint64_t allocations = 0;
   for (std::uint64_t step = 1; step <= 2000; ++step) {  // a simulated 1 kHz frame, 2 s
     s.stamp().step(step);
     h.frames(step);
-    armed = true;
-    publish.offer(s);
-    health.offer(h);
-    if (inbox.take(1, received)) ++polled;
-    armed = false;
+    {
+      AllocationScope scope;
+      publish.offer(s);
+      health.offer(h);
+      if (inbox.take(1, received)) ++polled;
+      allocations += scope.count();
+    }
     std::this_thread::sleep_for(std::chrono::microseconds(1000));
   }
   EXPECT_EQ(allocations, 0u);
