@@ -4,10 +4,12 @@
 # report (use-after-free, overflow, leak at exit) or UBSan report fails the test that
 # triggered it. The suite's short libFuzzer run is left out (scripts/fuzz.sh builds its own
 # ASan+UBSan clang tree). The sanitizer options below reach every test and every process
-# a test starts through the environment. No suppressions yet (Fast DDS is not instrumented,
-# but ASan's allocator and LeakSanitizer still see its allocations: add a suppression file,
-# through the tests' ENVIRONMENT property, only for a report truly inside a third-party
-# library).
+# a test starts through the environment. Fast DDS is not instrumented, but ASan's allocator
+# and LeakSanitizer still see its allocations. One report class is turned off, and only in
+# the binaries that link deckhand::dds: new-delete-type-mismatch, a bug inside Fast DDS 2.9
+# (transport/dds/src/sanitizer_fastdds.cpp names it; ASan has no suppression-file entry for
+# that class, so it is a default option compiled into those binaries). Add a suppression
+# only for a report truly inside a third-party library, with a comment naming why.
 #
 # Usage: scripts/sanitize.sh [ctest arguments...]
 #   scripts/sanitize.sh                 # configure, build, run everything
@@ -15,6 +17,10 @@
 #   SANITIZE_TARGETS="config_tests tire_io_tests" scripts/sanitize.sh -R 'YamlReader|TirReader'
 #                                       # build only those test binaries (ccache keeps the
 #                                       # instrumented objects, so a later run continues)
+#   SANITIZE_TARGETS=checked scripts/sanitize.sh
+#                                       # the binaries that have run clean (README "Sanitizers");
+#                                       # ctest still lists the others' tests as "Not Run":
+#                                       # pass -R/-L, or run the binaries directly
 # Takes long: see README "Sanitizers" for the measured build and suite times.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -30,6 +36,14 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
 start=$(date +%s)
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDECKHAND_SANITIZE=address,undefined \
   -DDECKHAND_FUZZ_IN_SUITE=OFF "${launcher[@]}" >/dev/null
+# The test binaries (and fuzz replays) seen to run clean under ASan + UBSan so far.
+checked="config_tests config_plausible_no_alloc_test tire_model_tests tire_io_tests tire_fit_tests
+  tire_fit_detail_tests report_tests workbench_test sim_core_test dds_slot_tests dds_tests
+  dds_alloc_tests mcap_test record_unit_test replay_unit_test fuzz_tir_replay fuzz_tire_yaml_replay
+  fuzz_rig_csv_replay fuzz_sidecar_yaml_replay fuzz_measurement_csv_replay"
+if [ "${SANITIZE_TARGETS:-}" = checked ]; then
+  SANITIZE_TARGETS=$checked
+fi
 if [ -n "${SANITIZE_TARGETS:-}" ]; then
   # shellcheck disable=SC2086  # a list of target names
   nice -n 15 cmake --build "$build" -j"$jobs" --target $SANITIZE_TARGETS
