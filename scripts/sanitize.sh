@@ -30,17 +30,19 @@ launcher=()
 if command -v ccache >/dev/null; then
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 fi
-# Leaks at exit fail a test; UBSan prints where (and aborts: -fno-sanitize-recover).
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:check_initialization_order=1:strict_init_order=1}
-export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
+# Leaks at exit fail a test; UBSan prints where (and aborts: -fno-sanitize-recover). Exit
+# code 86, not the sanitizers' default 1: deckhand's own bad-input code is 1, and the CLI
+# tests expect it, so a report in an error path would otherwise pass unseen.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:check_initialization_order=1:strict_init_order=1:exitcode=86}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:exitcode=86}
 start=$(date +%s)
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDECKHAND_SANITIZE=address,undefined \
   -DDECKHAND_FUZZ_IN_SUITE=OFF "${launcher[@]}" >/dev/null
 # The test binaries (and fuzz replays) seen to run clean under ASan + UBSan so far.
 checked="config_tests config_plausible_no_alloc_test tire_model_tests tire_io_tests tire_fit_tests
   tire_fit_detail_tests report_tests workbench_test sim_core_test dds_slot_tests dds_tests
-  dds_alloc_tests mcap_test record_unit_test replay_unit_test cli_bad_input_test fuzz_tir_replay fuzz_tire_yaml_replay
-  fuzz_rig_csv_replay fuzz_sidecar_yaml_replay fuzz_measurement_csv_replay"
+  dds_alloc_tests mcap_test record_unit_test replay_unit_test cli_bad_input_test fuzz_tir_replay
+  fuzz_tire_yaml_replay fuzz_rig_csv_replay fuzz_sidecar_yaml_replay fuzz_measurement_csv_replay"
 if [ "${SANITIZE_TARGETS:-}" = checked ]; then
   SANITIZE_TARGETS=$checked
 fi
