@@ -10,6 +10,7 @@ deckhand_add_library(dds
     src/raw_payload.cpp
     src/reader.cpp
     src/reader_loop.cpp
+    src/sanitizer_fastdds.cpp
     src/security.cpp
     src/shm_files.cpp
     src/thread_options.cpp
@@ -22,9 +23,3 @@ set(DECKHAND_DDS_PROFILES_FILE ${CMAKE_CURRENT_SOURCE_DIR}/deckhand_profiles.xml
     CACHE INTERNAL "Deckhand DDS QoS profiles file")
 target_compile_definitions(deckhand_dds PRIVATE
   DECKHAND_DDS_DEFAULT_PROFILES="${DECKHAND_DDS_PROFILES_FILE}")
-# Sanitized builds: ASan defaults for a bug inside Fast DDS (src/sanitizer_fastdds.cpp says
-# which), compiled into every target that links deckhand::dds (an interface source: the
-# executable has its own copy, so the linker keeps it).
-if(DECKHAND_SANITIZE MATCHES "address")
-  target_sources(deckhand_dds INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src/sanitizer_fastdds.cpp)
-endif()

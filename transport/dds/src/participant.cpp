@@ -22,6 +22,10 @@
 
 namespace deckhand::dds {
 
+namespace detail {
+void keep_sanitizer_defaults() noexcept;  // sanitizer_fastdds.cpp
+}  // namespace detail
+
 namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 
@@ -89,6 +93,7 @@ ParticipantCore::~ParticipantCore() {
 
 Participant::Participant(const ParticipantOptions& options)
     : core_(std::make_shared<detail::ParticipantCore>()) {
+  detail::keep_sanitizer_defaults();  // links the ASan defaults into every DDS binary
   auto& core = *core_;
   std::string source;
   core.profiles_file = resolve_profiles_file(options.profiles_file, &source);
