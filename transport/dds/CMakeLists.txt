@@ -10,6 +10,7 @@ deckhand_add_library(dds
     src/raw_payload.cpp
     src/reader.cpp
     src/reader_loop.cpp
+    src/sanitizer_fastdds.cpp
     src/security.cpp
     src/shm_files.cpp
     src/thread_options.cpp
