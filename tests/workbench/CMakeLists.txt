@@ -23,8 +23,8 @@ deckhand_add_test(workbench_report_test
 
 # The simulator adapters (SimRunner, synth, model files): short runs of case1.
 deckhand_add_test(workbench_sim_test
-  SOURCES sim_runner_test.cpp sensor_effects_test.cpp tolerance_check_sim_test.cpp
-  DEPS deckhand::workbench_sim
+  SOURCES sim_runner_test.cpp sensor_effects_test.cpp tolerance_check_sim_test.cpp shipped_example_test.cpp
+  DEPS deckhand::workbench_sim yaml-cpp
   LABELS workbench
 )
 
