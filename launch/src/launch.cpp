@@ -65,19 +65,20 @@ int run_launch(const LaunchOptions& o, const std::atomic<bool>& stop) {
   if (lockstep) ts.args.push_back("--lockstep");
   if (!o.tire_model.empty()) ts.args.insert(ts.args.end(), {"--tire-model", o.tire_model});
   if (!o.effects.empty()) ts.args.insert(ts.args.end(), {"--effects", o.effects});
-  if (!o.record_path.empty()) {
-    // The recorder (below) is one more reader of TireForces: the tire side's first answer
-    // waits until its writer has matched it and the core's, or the recording misses step 0.
-    record::TopicFilter rf;
-    rf.include = record::split_patterns(o.record_topics);
-    if (rf.selects(dds::TopicTraits<msg::TireForces>::topic)) ts.args.insert(ts.args.end(), {"--wait-readers", "2"});
-  }
+  // The recorder (below) is one more reader of what the helpers write: a helper's first sample
+  // waits until its writer has matched the recorder and the core, or the recording misses it
+  // (the recorder seeing the writer is not the writer seeing the recorder).
+  record::TopicFilter record_filter;
+  record_filter.include = record::split_patterns(o.record_topics);
+  const auto recorded = [&](const char* topic) { return !o.record_path.empty() && record_filter.selects(topic); };
+  if (recorded(dds::TopicTraits<msg::TireForces>::topic)) ts.args.insert(ts.args.end(), {"--wait-readers", "2"});
   const pid_t ts_pid = set.start(ts);
   pid_t ctl_pid = -1;
   if (o.controller != "none") {
     ProcessSpec ctl{"rsd_controller", exe("rsd_controller"), {o.scenario, "--mode", o.controller}, env, log("rsd_controller"), "stdout"};
     if (lockstep) ctl.args.push_back("--lockstep");
     if (o.controller != "operator") ctl.args.push_back("--quiet");
+    if (recorded(dds::TopicTraits<msg::RsdCommand>::topic)) ctl.args.insert(ctl.args.end(), {"--wait-readers", "2"});
     ctl_pid = set.start(ctl);
   }
   pid_t station_pid = -1;

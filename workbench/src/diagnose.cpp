@@ -177,8 +177,10 @@ Screened screen(const Candidate& c, const Eigen::VectorXd& r0, const DiagnoseOpt
   // default cubic interpolation evaluates the gradient at every trial, i.e. the whole
   // finite-difference Jacobian (k + 1 simulations per trial: 62 trials in 15 iterations of the
   // turn_slip add were 93 % of its simulations); quadratic interpolation needs the cost only
-  // (one simulation per trial), the same Armijo search otherwise.
-  so.line_search_interpolation_type = ceres::QUADRATIC;
+  // (one simulation per trial), the same Armijo search otherwise. For the fits of an added
+  // effect only: in the screening's few iterations it changes which valley a fit ends in (the
+  // wet-deck file's deck_mu screening fit then lost to camber).
+  if (opt.cost_only_line_search) so.line_search_interpolation_type = ceres::QUADRATIC;
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
   res.fit_ok = summary.IsSolutionUsable();

@@ -32,6 +32,7 @@ AddedEffect add_effect(const ModelRunner& runner, const std::vector<Measurement>
   };
   DiagnoseOptions fit = options.fit;
   fit.max_iterations = options.iteration_factor * options.fit.max_iterations;
+  fit.cost_only_line_search = true;
   say("adding " + candidate + ": fitting its parameters to the measurement (" + std::to_string(fit.max_iterations) +
       " iterations)");
   AddedEffect a = fit_and_add(runner, measurements, base, candidate, fit);

@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
   std::string scenario_path, scenario_dir, mode = "scripted", params_path, profile = "deckhand_local";
   std::uint32_t vid = 1;
   bool lockstep = false, quiet = false, use_stdin = false;
+  int wait_readers = 0;
   app.add_option("scenario", scenario_path, "Scenario file (its claw trajectory is the scripted manoeuvre)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -84,6 +85,10 @@ int main(int argc, char** argv) {
   app.add_flag("--stdin", use_stdin, "Operator mode: read 'vx vy' / 'hold' / 'quit' lines from stdin");
   app.add_option("--dds-profile", profile, "Participant profile");
   app.add_flag("--quiet", quiet, "No status line");
+  app.add_option("--wait-readers", wait_readers,
+                 "Before anything else, wait (at most 10 s) until RsdCommand has matched this many readers "
+                 "(sim_core's and a recorder's: 2; a recorder the writer has not matched misses the first commands)")
+      ->check(CLI::Range(0, 64));
   CLI11_PARSE(app, argc, argv);
   try {
     std::signal(SIGINT, on_signal);
@@ -99,6 +104,9 @@ int main(int argc, char** argv) {
     std::unique_ptr<dds::Writer<msg::RsdCommand>> writer =
         lockstep ? std::make_unique<dds::Writer<msg::RsdCommand>>(participant, dds::kLockstepWriterProfile)
                  : std::make_unique<dds::Writer<msg::RsdCommand>>(participant);
+    if (wait_readers > 0 && !writer->wait_for_readers(wait_readers, std::chrono::seconds(10))) {
+      spdlog::warn("rsd_controller: RsdCommand has not matched {} readers within 10 s; going on", wait_readers);
+    }
     std::unique_ptr<dds::Reader<msg::RsdState>> reader =
         lockstep ? std::make_unique<dds::Reader<msg::RsdState>>(participant, dds::kLockstepReaderProfile)
                  : std::make_unique<dds::Reader<msg::RsdState>>(participant);

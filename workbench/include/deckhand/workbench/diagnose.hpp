@@ -118,6 +118,10 @@ struct DiagnoseOptions {
   // One-parameter candidates: after the LM fit, the derivative-free polish of polish_1d.hpp
   // from polish_start_fraction of the bound range down to a tenth of the finite-difference
   // step, at most polish_evaluations runs. For fits to convergence (adding an effect).
+  // Ceres' bounded line search interpolates quadratically (the cost only, one run per trial)
+  // instead of cubically (a finite-difference gradient, k + 1 runs per trial). Set for the fits
+  // of an added effect (workflow.cpp); the screening keeps the cubic search.
+  bool cost_only_line_search = false;
   bool polish_1d = false;
   int polish_evaluations = 32;
   double polish_start_fraction = 0.02;
