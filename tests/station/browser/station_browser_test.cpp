@@ -1,6 +1,6 @@
 // The station in a real browser (issue 12): sim_core (external RSD), tire_service and a
 // station that requires its token (the trainee's page has it) in a DDS domain of this test's own
-// (80..99), then station_browser_test.mjs drives Debian's chromium headless through the page:
+// (90..99; the ownership tests have 84..89), then station_browser_test.mjs drives Debian's chromium headless through the page:
 // no console errors, live updates, a key press moves the claw in the simulation and releasing
 // it holds, the emergency stop stops the carriage, a wet-deck injection changes the deck mu
 // sim_core reports, a bad command is refused, the run is scored and saved, a page without the
@@ -23,8 +23,8 @@ namespace {
 
 class StationBrowser : public SystemTest {
  protected:
-  std::uint32_t domain_base() const override { return 80; }
-  std::uint32_t domain_count() const override { return 20; }
+  std::uint32_t domain_base() const override { return 90; }
+  std::uint32_t domain_count() const override { return 10; }
 };
 
 bool on_path(const std::string& exe) {
@@ -81,8 +81,8 @@ TEST_F(StationBrowser, TraineeAndInstructorDriveTheSimulationFromChromium) {
   std::filesystem::create_directories(recordings);
   const pid_t recorder = start_cli(set_, env(), path("record.log"), {"record", "--out", recordings + "/live.mcap", "--duration", "20", "--scenario", sc,
                                             "--topics", "VehicleState,RsdState,TireForces,Health,RsdCommand", "--quiet"});
-  // The replay domain: another of this test's 80..99.
-  const std::string replay_domain = std::to_string(80 + (domain_ - 80 + 10) % 20);
+  // The replay domain: another of this test's 90..99.
+  const std::string replay_domain = std::to_string(90 + (domain_ - 90 + 5) % 10);
   const pid_t core = start("sim_core", {sc, "--mode", "realtime", "--external-rsd", "--duration", "300", "--quiet",
                                         "--no-realtime-priority", "--extra-readers", "1"});
   // One station (each costs a third of a core reading the 1 kHz topics): it requires its token,
