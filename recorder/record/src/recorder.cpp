@@ -1,5 +1,6 @@
 #include "deckhand/record/recorder.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <sstream>
 #include <thread>
@@ -163,26 +164,29 @@ std::int32_t Recorder::matched_writers(const std::string& topic) const {
   return 0;
 }
 
-bool Recorder::wait_for_writers(const std::vector<std::string>& topics, double timeout_s) const {
+namespace {
+
+// Polls `done` every 10 ms until it holds (true) or `timeout_s` has passed (false).
+template <class Predicate>
+bool poll_until(Predicate done, double timeout_s) {
   const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
   for (;;) {
-    bool all = true;
-    for (const auto& t : topics) all = all && matched_writers(t) > 0;
-    if (all) return true;
+    if (done()) return true;
     if (Clock::now() >= until) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
 }
 
+}  // namespace
+
+bool Recorder::wait_for_writers(const std::vector<std::string>& topics, double timeout_s) const {
+  return poll_until([&] { return std::all_of(topics.begin(), topics.end(), [&](const std::string& t) { return matched_writers(t) > 0; }); },
+                    timeout_s);
+}
+
 bool Recorder::wait_for_writers_gone(const std::vector<std::string>& topics, double timeout_s) const {
-  const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
-  for (;;) {
-    bool none = true;
-    for (const auto& t : topics) none = none && matched_writers(t) == 0;
-    if (none) return true;
-    if (Clock::now() >= until) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
+  return poll_until([&] { return std::none_of(topics.begin(), topics.end(), [&](const std::string& t) { return matched_writers(t) > 0; }); },
+                    timeout_s);
 }
 
 RecorderReport Recorder::report() const {

@@ -54,7 +54,6 @@ struct TireServiceNode::Impl {
   std::unique_ptr<dds::CallbackReaderThread<msg::VehicleState>> thread;
   mutable std::mutex counters_mutex;
   TireServiceCounters counters;
-  bool readers_checked = false;  // the wait for options.wait_readers is done (reader thread only)
   msg::TireForces out;
   tire_model::VehicleTires::Answers answers{};
 
@@ -108,14 +107,6 @@ struct TireServiceNode::Impl {
     side->answered = true;
     side->last_step = step;
 
-    if (!readers_checked) {
-      readers_checked = true;
-      const auto timeout = std::chrono::milliseconds(static_cast<long>(options.readers_timeout_s * 1000.0));
-      if (options.wait_readers > 0 && !writer->wait_for_readers(options.wait_readers, timeout)) {
-        spdlog::warn("tire_service: TireForces has not matched {} readers within {} s; answering anyway",
-                     options.wait_readers, options.readers_timeout_s);
-      }
-    }
     out.vehicle_id(s.vehicle_id());
     out.stamp(s.stamp());
     out.frame_dt_s(s.frame_dt_s());
@@ -153,6 +144,12 @@ TireServiceNode::~TireServiceNode() {
 
 void TireServiceNode::run(const std::atomic<bool>& stop, bool verbose) {
   Impl& im = *impl_;
+  // Before the first answer (VehicleState samples wait in the reader meanwhile).
+  const auto timeout = std::chrono::milliseconds(static_cast<long>(im.options.readers_timeout_s * 1000.0));
+  if (im.options.wait_readers > 0 && !im.writer->wait_for_readers(im.options.wait_readers, timeout)) {
+    spdlog::warn("tire_service: TireForces has not matched {} readers within {} s; answering anyway",
+                 im.options.wait_readers, im.options.readers_timeout_s);
+  }
   im.thread = std::make_unique<dds::CallbackReaderThread<msg::VehicleState>>(
       *im.reader, [&im](const msg::VehicleState& s, const eprosima::fastdds::dds::SampleInfo&) { im.on_state(s); },
       dds::ThreadOptions{"tire-service", 0});
