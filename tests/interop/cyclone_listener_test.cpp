@@ -182,7 +182,15 @@ TEST_F(CycloneInterop, CycloneListenerReadsSimCoreVehicleStateIntact) {
     EXPECT_EQ(col(got, "fz_right_N")[i], col(run, "fz_right_N")[r]);
     EXPECT_EQ(col(got, "fz_tail_N")[i], col(run, "fz_tail_N")[r]);
   }
-  EXPECT_GE(matched, kSamples / kOutputEvery - 1) << "too few listener samples fall on CSV output steps";
+  // Every output step inside the received span is matched unless its sample is one of the lost
+  // ones (each lost sample can cost at most one match).
+  const long long first = std::llround(step.front());
+  const long long last = std::llround(step.back());
+  const long long output_steps_in_span = last / kOutputEvery - (first + kOutputEvery - 1) / kOutputEvery + 1;
+  const long long lost = std::llround(span) - static_cast<long long>(step.size());
+  EXPECT_GE(matched, output_steps_in_span - lost)
+      << "output steps in the received span: " << output_steps_in_span << ", lost samples: " << lost;
+  EXPECT_GE(matched, 1) << "no listener sample falls on a CSV output step";
 }
 
 }  // namespace
