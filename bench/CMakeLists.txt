@@ -16,7 +16,7 @@ deckhand_add_benchmark(diagnose_bench SOURCES diagnose_bench.cpp DEPS deckhand::
 deckhand_add_executable(frame_jitter SOURCES frame_jitter.cpp DEPS deckhand::realtime CLI11::CLI11)
 deckhand_add_benchmark(realtime_bench
   SOURCES realtime_bench.cpp
-  DEPS deckhand::realtime deckhand::rsd_control deckhand::sim_io
+  DEPS deckhand::realtime deckhand::translate deckhand::rsd_control deckhand::sim_io
 )
 deckhand_add_benchmark(mcap_bench SOURCES mcap_bench.cpp DEPS deckhand::mcap)
 # DDS round trip (a CLI, not Google Benchmark: it reports a latency distribution and can run

@@ -6,11 +6,11 @@
 
 #include "deckhand/realtime/frame_statistics.hpp"
 #include "deckhand/realtime/input_guard.hpp"
-#include "deckhand/realtime/input_limits.hpp"
 #include "deckhand/rsd_control/controller_file.hpp"
 #include "deckhand/rsd_control/scripted_controller.hpp"
 #include "deckhand/sim_core/io/scenario_file.hpp"
 #include "deckhand/sim_core/io/vehicle_file.hpp"
+#include "deckhand/translate/message_guards.hpp"
 
 namespace {
 
@@ -18,14 +18,16 @@ using namespace deckhand;
 
 void BM_InputGuardTireForces(benchmark::State& state) {
   realtime::InputGuard guard;
-  const auto topic = guard.add_topic("TireForces", realtime::limits::table(realtime::limits::kTireForcesFields),
-                                     realtime::limits::kTireForcesStamp);
-  std::array<double, realtime::limits::tire_forces::kCount> v{};
-  v.fill(100.0);
+  const auto topic = translate::add_tire_forces_topic(guard);
+  msg::TireForces s;  // a plausible answer: every one of its 75 numbers is checked
+  s.stamp().sim_time_s(1.0);
+  s.frame_dt_s(1e-3);
+  s.compute_time_s(1e-5);
+  for (msg::WheelForces& w : s.wheels()) w.fx_N(100.0);
   std::uint64_t step = 0;
   for (auto _ : state) {
-    ++step;
-    benchmark::DoNotOptimize(guard.check(topic, v, step, step));
+    s.stamp().step(++step);
+    benchmark::DoNotOptimize(translate::check_tire_forces(guard, topic, s, step));
   }
 }
 BENCHMARK(BM_InputGuardTireForces);

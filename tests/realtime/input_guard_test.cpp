@@ -21,6 +21,18 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // A small topic of its own: a command with two velocities.
 constexpr FieldRange kCmd[] = {{"vx_mps", -5.0, 5.0}, {"vy_mps", -5.0, 5.0}};
 constexpr StampRule kCmdStamp{true, true, 10, 0, StampReference::kNow};
+// An unstamped topic with one value (SimControl-like).
+constexpr FieldRange kValue[] = {{"value", -1e9, 1e9}};
+constexpr StampRule kUnstamped{false, false, StampRule::kAny, StampRule::kAny, StampReference::kNow};
+// A wide topic (as many fields as a TireForces sample, 75).
+struct WideTable {
+  std::array<FieldRange, 75> fields;
+  WideTable() { fields.fill({"f_N", -1e6, 1e6}); }
+};
+const WideTable kWide;
+// A velocity command whose stamp must be newer, at most 1000 steps old and not ahead.
+constexpr FieldRange kTimedCmd[] = {{"stamp.sim_time_s", 0.0, 1e7}, {"vx_mps", -5.0, 5.0}, {"vy_mps", -5.0, 5.0}};
+constexpr StampRule kTimedCmdStamp{true, true, 1000, 0, StampReference::kNow};
 
 TEST(InputGuard, AcceptsAPlausibleSample) {
   InputGuard g;
@@ -119,7 +131,7 @@ TEST(InputGuard, LastAcceptedReferenceBoundsTheLeadForConsumersWithoutAClock) {
 
 TEST(InputGuard, UnstampedTopicsIgnoreSteps) {
   InputGuard g;
-  const auto c = g.add_topic("SimControl", limits::table(limits::kSimControlFields), limits::kSimControlStamp);
+  const auto c = g.add_topic("SimControl", limits::table(kValue), kUnstamped);
   EXPECT_TRUE(g.check(c, std::array<double, 1>{3.0}, 7, 0).accepted());
   EXPECT_TRUE(g.check(c, std::array<double, 1>{3.0}, 7, 0).accepted());
   EXPECT_EQ(g.check(c, std::array<double, 1>{kNaN}).reason, Reason::kNotFinite);
@@ -165,12 +177,12 @@ TEST(InputGuard, ReportListsTheRejectionsPerTopicAndField) {
 
 TEST(InputGuard, CheckDoesNotAllocate) {
   InputGuard g;
-  const auto t = g.add_topic("TireForces", limits::table(limits::kTireForcesFields), limits::kTireForcesStamp);
-  std::array<double, limits::tire_forces::kCount> v{};
+  const auto t = g.add_topic("TireForces", FieldTable{kWide.fields.data(), kWide.fields.size()}, kCmdStamp);
+  std::array<double, 75> v{};
   test_support::AllocationScope scope;
   std::uint64_t accepted = 0;
   for (std::uint64_t step = 1; step < 1000; ++step) {
-    v[limits::tire_forces::wheel(1, limits::tire_forces::kFx)] = step % 7 == 0 ? kNaN : 1000.0;
+    v[11] = step % 7 == 0 ? kNaN : 1000.0;
     accepted += g.check(t, v, step, step).accepted() ? 1 : 0;
   }
   EXPECT_EQ(scope.count(), 0u);
@@ -182,7 +194,7 @@ TEST(InputGuard, CheckDoesNotAllocate) {
 // stays finite, equals the last good sample, and every bad sample is counted.
 TEST(InputGuard, ARoguePublisherNeverCorruptsTheState) {
   InputGuard g;
-  const auto t = g.add_topic("RsdCommand", limits::table(limits::kRsdCommandFields), limits::kRsdCommandStamp);
+  const auto t = g.add_topic("RsdCommand", limits::table(kTimedCmd), kTimedCmdStamp);
   std::mt19937 rng(3);
   std::uniform_int_distribution<int> kind(0, 7);
   std::array<double, 3> state{0.0, 0.0, 0.0};  // sim time, vx, vy: the consumer's copy
@@ -202,7 +214,7 @@ TEST(InputGuard, ARoguePublisherNeverCorruptsTheState) {
       case 5: step = now + 5; break;                         // from the future
       default: break;
     }
-    // The rules, written out independently (kRsdCommandStamp: newer, <= 1000 old, no lead).
+    // The rules, written out independently (kTimedCmdStamp: newer, <= 1000 old, no lead).
     const bool newer = !any_accepted || step > last_step;
     const bool fresh = now < step || now - step <= 1000;
     const bool not_ahead = step <= now;

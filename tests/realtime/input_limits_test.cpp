@@ -3,63 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <set>
-#include <string>
 
 namespace deckhand::realtime {
 namespace {
 
-bool ends_with(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
-// Every field names its unit (style.md 5) or is one of the known dimensionless ones.
-bool has_unit(const std::string& name) {
-  for (const char* u : {"_s", "_m", "_N", "_Nm", "_rad", "_radps", "_mps", "_mps2"}) {
-    if (ends_with(name, u)) return true;
-  }
-  for (const char* dimensionless : {".mu", "kappa_transient", "value"}) {
-    if (ends_with(name, dimensionless)) return true;
-  }
-  return false;
-}
-
-void expect_sane(const FieldTable& t, const char* topic) {
-  std::set<std::string> names;
-  for (std::size_t i = 0; i < t.count; ++i) {
-    const FieldRange& f = t.fields[i];
-    EXPECT_TRUE(names.insert(f.name).second) << topic << ": duplicate " << f.name;
-    EXPECT_TRUE(has_unit(f.name)) << topic << ": " << f.name << " has no unit";
-    EXPECT_TRUE(std::isfinite(f.min) && std::isfinite(f.max) && f.min < f.max) << topic << ": " << f.name;
-  }
-  EXPECT_LE(t.count, InputGuard::kMaxFields) << topic;
-}
-
-TEST(InputLimits, EveryTableHasUniqueNamedFieldsWithUnitsAndFiniteRanges) {
-  expect_sane(limits::table(limits::kTireForcesFields), "TireForces");
-  expect_sane(limits::table(limits::kRsdCommandFields), "RsdCommand");
-  expect_sane(limits::table(limits::kShipMotionFields), "ShipMotion");
-  expect_sane(limits::table(limits::kSimControlFields), "SimControl");
-  expect_sane(limits::table(limits::kVehicleStateFields), "VehicleState");
-  expect_sane(limits::table(limits::kRsdStateFields), "RsdState");
-}
-
-TEST(InputLimits, IndexHelpersMatchTheTableLayout) {
-  namespace tf = limits::tire_forces;
-  EXPECT_EQ(std::size(limits::kTireForcesFields), tf::kCount);
-  EXPECT_STREQ(limits::kTireForcesFields[tf::kSimTime].name, "stamp.sim_time_s");
-  EXPECT_STREQ(limits::kTireForcesFields[tf::wheel(0, tf::kFx)].name, "wheels[0].fx_N");
-  EXPECT_STREQ(limits::kTireForcesFields[tf::wheel(2, tf::kMz)].name, "wheels[2].mz_Nm");
-  EXPECT_STREQ(limits::kTireForcesFields[tf::wheel(2, tf::kAlpha)].name, "wheels[2].alpha_transient_rad");
-  EXPECT_STREQ(limits::kTireForcesFields[tf::kComputeTime].name, "compute_time_s");
-  namespace vs = limits::vehicle_state;
-  EXPECT_EQ(std::size(limits::kVehicleStateFields), static_cast<std::size_t>(vs::kCount));
-  EXPECT_STREQ(limits::kVehicleStateFields[vs::kCastorRate].name, "castor_rate_radps");
-  EXPECT_STREQ(limits::kVehicleStateFields[vs::wheel(0, vs::kVcx)].name, "wheels[0].vcx_mps");
-  EXPECT_STREQ(limits::kVehicleStateFields[vs::wheel(2, vs::kMu)].name, "wheels[2].mu");
-  EXPECT_STREQ(limits::kVehicleStateFields[vs::kClawX].name, "claw_x_m");
-  EXPECT_STREQ(limits::kVehicleStateFields[vs::kDeckPitch].name, "deck_pitch_rad");
-}
+// The per-message tables that use these ranges (names, units, what happens on a violation)
+// are tested with the IDL in tests/transport/translate/message_limits_test.cpp.
 
 TEST(InputLimits, RangesArePhysicallyPlausibleForTheSeahawkOnDeck) {
   // A main wheel at 38 kN and mu 0.9 gives 34 kN: far inside; 1e6 N is a fault.
@@ -71,15 +20,24 @@ TEST(InputLimits, RangesArePhysicallyPlausibleForTheSeahawkOnDeck) {
   EXPECT_LT(0.5, limits::kRsdVelocityCommandMax_mps);
 }
 
-TEST(InputLimits, AllInputTopicsFitInOneGuard) {
-  InputGuard g;
-  g.add_topic("TireForces", limits::table(limits::kTireForcesFields), limits::kTireForcesStamp);
-  g.add_topic("RsdCommand", limits::table(limits::kRsdCommandFields), limits::kRsdCommandStamp);
-  g.add_topic("ShipMotion", limits::table(limits::kShipMotionFields), limits::kShipMotionStamp);
-  g.add_topic("SimControl", limits::table(limits::kSimControlFields), limits::kSimControlStamp);
-  g.add_topic("VehicleState", limits::table(limits::kVehicleStateFields), limits::kVehicleStateStamp);
-  g.add_topic("RsdState", limits::table(limits::kRsdStateFields), limits::kRsdStateStamp);
-  EXPECT_EQ(g.topic_count(), 6u);
+TEST(InputLimits, EveryRangeIsFiniteAndOpensAroundZeroOrStartsAtZero) {
+  for (double max : {limits::kSimTimeMax_s, limits::kTireForceMax_N, limits::kTireMomentMax_Nm,
+                     limits::kTireDeflectionMax_m, limits::kTireSlipRatioMax, limits::kTireSlipAngleMax_rad,
+                     limits::kTireComputeTimeMax_s, limits::kTireSensitivityMax, limits::kTireTwistMax_rad,
+                     limits::kRsdVelocityCommandMax_mps, limits::kCarriagePositionMax_m, limits::kCarriageSpeedMax_mps,
+                     limits::kDriveForceMax_N, limits::kDeckRollMax_rad, limits::kDeckPitchMax_rad, limits::kHeaveMax_m,
+                     limits::kDeckAngleRateMax_radps, limits::kHeaveAccelMax_mps2, limits::kDeckPositionMax_m,
+                     limits::kVehicleSpeedMax_mps, limits::kVehicleYawRateMax_radps, limits::kAngleMax_rad,
+                     limits::kCastorRateMax_radps, limits::kContactSpeedMax_mps, limits::kWheelSpinMax_radps,
+                     limits::kWheelYawRateMax_radps, limits::kCamberMax_rad, limits::kCamberRateMax_radps,
+                     limits::kNormalLoadMax_N, limits::kFrictionMax, limits::kProbeForceMax_N, limits::kFrameDtMax_s,
+                     limits::kParameterValueMax}) {
+    EXPECT_TRUE(std::isfinite(max) && max > 0.0) << max;
+  }
+  // A frame is positive and the 1 kHz frame (1 ms) is inside the range.
+  EXPECT_GT(limits::kFrameDtMin_s, 0.0);
+  EXPECT_LT(limits::kFrameDtMin_s, 1e-3);
+  EXPECT_GT(limits::kFrameDtMax_s, 1e-3);
 }
 
 }  // namespace

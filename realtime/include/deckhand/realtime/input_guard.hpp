@@ -1,7 +1,8 @@
 // InputGuard: validation of incoming samples before they reach real-time state.
 // Generic over topics: each topic is a table of fields (name, allowed range) plus a stamp
-// rule; a translator (one per IDL type, in the node layer) copies a sample's numbers into
-// an array in the table's order and calls check(). A sample is accepted only if every
+// rule; a translator (translate/message_guards.hpp, from the one table per IDL message in
+// translate/message_limits.hpp) copies a sample's numbers into an array in the table's
+// order and calls check(). A sample is accepted only if every
 // field is finite and inside [min, max] and its stamp passes the rule; a rejected sample
 // must not be used (the caller keeps its last good value), so no bad value ever enters
 // the state. Every failing field is counted (not finite / below min / above max), the
@@ -19,7 +20,7 @@
 // reset_stamps(), or every new sample is "not newer".
 // Counters live in fixed arrays; check() does not allocate and never throws. Set-up
 // (add_topic) and report() allocate/throw as usual. Tables and names are not copied: they
-// must outlive the guard (static tables, input_limits.hpp).
+// must outlive the guard (static tables; the ranges themselves are in input_limits.hpp).
 #pragma once
 
 #include <array>

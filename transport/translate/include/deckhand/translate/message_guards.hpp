@@ -1,6 +1,7 @@
 // The input checks of every topic a process reads (realtime/input_guard.hpp), mapped onto the
-// IDL types: a field table per topic (name as in the IDL, plausible range from
-// realtime/input_limits.hpp) and a check that copies a sample's numbers in table order.
+// IDL types: each topic's fields, ranges and stamp rule come from its table in
+// message_limits.hpp (flattened by guard_layout.hpp); a check copies a sample's numbers in
+// table order.
 // A rejected sample must not be used; the verdict names the topic and the first bad field.
 // check_*() does not allocate and never throws.
 #pragma once
