@@ -1,7 +1,7 @@
 # The station: its pure bridge (JSON, command validation, arbiter, scoring) and, with the
 # processes running, a real browser (browser/).
 deckhand_add_test(station_bridge_test
-  SOURCES bridge_test.cpp
+  SOURCES bridge_test.cpp command_rate_test.cpp
   DEPS deckhand::station_bridge
   LABELS station
 )

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
@@ -28,6 +29,7 @@
 #include "deckhand/sim_core/node/sim_commands.hpp"
 #include "deckhand/station/access.hpp"
 #include "deckhand/station/browser_command.hpp"
+#include "deckhand/station/command_rate.hpp"
 #include "deckhand/station/drive_arbiter.hpp"
 #include "deckhand/station/run_score.hpp"
 #include "deckhand/station/state_json.hpp"
@@ -51,23 +53,13 @@ double wall_ms() {
   return std::chrono::duration<double, std::milli>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
-// The command thread's tick of a view-only station (it writes nothing), and the rate of a
-// station whose command profile offers no deadline.
+// The command thread's tick of a view-only station (it writes nothing).
 constexpr double kViewOnlyTickHz = 10.0;
-constexpr double kNoDeadlineCommandHz = 100.0;
 
-// The RsdCommand rate: `requested` (Hz, 0 = derive) against the deadline the writer offers.
-double command_rate_hz(double requested, const eprosima::fastrtps::Duration_t& deadline, const std::string& profile) {
-  if (deadline == eprosima::fastrtps::c_TimeInfinite) return requested > 0.0 ? requested : kNoDeadlineCommandHz;
-  const double deadline_s = static_cast<double>(deadline.to_ns()) * 1e-9;
-  if (requested <= 0.0) return 2.0 / deadline_s;
-  if (1.0 / requested >= deadline_s) {
-    std::ostringstream os;
-    os << "station: command_hz " << requested << " Hz cannot meet the RsdCommand deadline of " << deadline_s
-       << " s that profile " << profile << " offers (it needs more than " << 1.0 / deadline_s << " Hz)";
-    throw std::runtime_error(os.str());
-  }
-  return requested;
+// The deadline period a writer offers, in s (+inf: none); command_rate.hpp derives the rate.
+double deadline_s(const eprosima::fastrtps::Duration_t& deadline) {
+  if (deadline == eprosima::fastrtps::c_TimeInfinite) return std::numeric_limits<double>::infinity();
+  return static_cast<double>(deadline.to_ns()) * 1e-9;
 }
 
 // The next tick of a periodic thread. A thread descheduled for several periods (a loaded
@@ -233,7 +225,8 @@ int run_station(const StationOptions& o_in, const std::atomic<bool>& stop) {
                                cmd_writer->profile() + ")");
     }
     own_writer = cmd_writer->native()->get_instance_handle();
-    command_hz = command_rate_hz(o.command_hz, cmd_writer->native()->get_qos().deadline().period, cmd_writer->profile());
+    command_hz = station::command_rate_hz(o.command_hz, deadline_s(cmd_writer->native()->get_qos().deadline().period),
+                                          cmd_writer->profile());
     ctl_writer = std::make_unique<dds::Writer<msg::SimControl>>(participant);
   }
   const std::uint32_t vid = o.vehicle_id;
