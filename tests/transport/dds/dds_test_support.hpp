@@ -42,8 +42,14 @@ class DdsTest : public ::testing::Test {
   // A run killed earlier (no TearDown) may have left orphan ports of this domain, and Fast DDS
   // can crash reusing one (seen: SIGSEGV in ControllerKilledIsSeenThroughLiveliness), so they
   // go before the test's first participant of the domain (ports in use are never touched).
+  // A helper child (a test run as a subprocess with DECKHAND_TEST_HELPER_DOMAIN set) skips
+  // it: its parent test's participant of the same domain is alive, and
+  // remove_domain_shm_files() is only safe when no participant of the domain is (it unlinks
+  // ports and their named mutexes without taking Fast DDS's per-port mutex). The parent
+  // removes what the killed helper leaves.
   void use_domain(std::uint32_t domain) {
-    if (domains_.insert(domain).second) remove_domain_shm_files(domain);
+    if (!domains_.insert(domain).second || std::getenv("DECKHAND_TEST_HELPER_DOMAIN") != nullptr) return;
+    remove_domain_shm_files(domain);
   }
 
   ParticipantOptions options(std::uint32_t domain, const std::string& name = "test") {
