@@ -12,7 +12,9 @@
 //  BM_BaselineRun30s/1      one physical run of the 30 s file (the unit everything costs);
 //                           /0 the same with the former polyline inputs (restart per knot);
 //  BM_TurnSlipRun30s        the same with turn slip on;
-//  BM_CompareAddTurnSlip30s what `deckhand compare t30.csv --add turn_slip --threads 2` does;
+//  BM_CompareAddTurnSlip30s what `deckhand compare t30.csv --add turn_slip --threads 2` does
+//                           (/1; /0 as in session 6: no speculative first column, no early
+//                           end of the first fit when it stalls);
 //  BM_Diagnose30s           what `deckhand diagnose t30.csv --threads 2` does (every candidate);
 //  BM_DiagnoseTenCandidates60s.
 // Counters: wall (the benchmark's real time) and cpu_s, the process CPU time of the work
@@ -20,6 +22,10 @@
 // load), simulations (physical runs), cache_hits, and per simulation its CPU time and the
 // CVODE statistics (steps, right-hand-side evaluations including the difference-quotient
 // Jacobian's, Jacobian evaluations, error-test and nonlinear-convergence failures, restarts).
+// BM_CompareAddTurnSlip30s also counts the simulations of the add's phases (sims_first_fit,
+// sims_refine, sims_final_compare: the baseline run before them is 1), critical_cpu_s (the
+// CPU time along the fits' critical path: their wall time on 2 idle cores, load-independent)
+// and after_rms_per_noise (the final mean RMS / noise over the channels: the accuracy).
 // The label gives the verdict or the fitted parameters.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
@@ -196,14 +202,30 @@ void BM_CompareAddTurnSlip30s(benchmark::State& state) {
     const wb::CompareResult base = wb::compare(ms.front(), runner.run(ms.front(), {}));
     wb::AddOptions opt;  // as run_compare sets them
     opt.fit = cli_options();
+    if (state.range(0) == 0) {  // the add of session 6: every first-fit iteration, no speculation
+      opt.speculative_first_column = false;
+      opt.first_fit_stall_fraction = 0.0;
+    }
+    std::vector<std::size_t> at_stage;  // simulations when each stage starts
+    opt.progress = [&](const std::string&) { at_stage.push_back(runner.statistics().simulations); };
     const wb::AddedEffect a = wb::add_effect(runner, ms, {}, "turn_slip", opt);
+    const std::size_t before_final = runner.statistics().simulations;
     const wb::CompareResult after = wb::compare(ms.front(), runner.run(ms.front(), a.setup));
     benchmark::DoNotOptimize(base);
     benchmark::DoNotOptimize(after);
+    if (at_stage.size() == 2) {
+      state.counters["sims_first_fit"] = static_cast<double>(at_stage[1] - at_stage[0]);
+      state.counters["sims_refine"] = static_cast<double>(before_final - at_stage[1]);
+    }
+    state.counters["sims_final_compare"] = static_cast<double>(runner.statistics().simulations - before_final);
+    state.counters["critical_cpu_s"] = a.critical_cpu_s;
+    double sum = 0.0;  // the fall: mean over channels of RMS / noise
+    for (const auto& c : after.channels) sum += c.metrics.rms / c.metrics.noise_sigma.value_or(1.0);
+    state.counters["after_rms_per_noise"] = after.channels.empty() ? 0.0 : sum / static_cast<double>(after.channels.size());
     return describe(a);
   });
 }
-BENCHMARK(BM_CompareAddTurnSlip30s)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_CompareAddTurnSlip30s)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 std::string diagnose_label(const wb::DiagnoseResult& d) {
   char buf[160];

@@ -34,7 +34,7 @@ constexpr double kRequiredCut = 0.5;         // the issue's ">= 50 %"
 constexpr double kWithinNoise = 1.5;         // the "within 1.5 x the noise"
 constexpr int kThreads = 2;                  // the test machine's cores
 constexpr int kFitIterations = 5;            // screening fits; each costs (k + 1) simulations
-constexpr int kAddIterations = 15;           // the fit of the effect that is added
+constexpr int kAddIterationFactor = 3;       // the fit of the effect that is added: 15 iterations
 constexpr double kAddStepFraction = 1e-4;    // its finite-difference step (of the bound range):
                                              // on a sliding deck the probe force feels mu at 1e-3
 
@@ -183,10 +183,14 @@ TEST(HiddenEffects, DiagnoseFindsTheHiddenEffectAndAddingItBringsTheErrorToTheNo
   wb::DiagnoseOptions opt;
   opt.threads = kThreads;
   opt.max_iterations = kFitIterations;
-  wb::DiagnoseOptions add_opt = opt;
-  add_opt.max_iterations = kAddIterations;
-  add_opt.step_fraction = kAddStepFraction;
-  add_opt.polish_1d = true;  // deck mu on a sliding deck: the cost has a kink at the optimum
+  // The add step refines diagnose's screening fit with the options of the product's
+  // `compare --add` (wb::add_effect's refinement stage: its line search, iterations, step and
+  // 1-D polish; deck mu on a sliding deck: the cost has a kink at the optimum).
+  wb::AddOptions add;
+  add.fit = opt;
+  add.iteration_factor = kAddIterationFactor;
+  add.polish_step_fraction = kAddStepFraction;
+  const wb::DiagnoseOptions add_opt = wb::add_refine_options(add);
   int hits = 0, total = 0;
   // DECKHAND_HIDDEN_CASE=<text>: run only the cases whose name contains it (while working on one).
   const char* only = std::getenv("DECKHAND_HIDDEN_CASE");
@@ -224,7 +228,7 @@ TEST(HiddenEffects, DiagnoseFindsTheHiddenEffectAndAddingItBringsTheErrorToTheNo
       }
       // Add it at its fitted parameters and watch the error fall.
       const wb::CandidateResult& c = d.candidates.front();
-      added.push_back({c.name, c.parameters, c.fitted, c.error_reduction, {}});
+      added.push_back({c.name, c.parameters, c.fitted, c.error_reduction, {}, 0.0});
       const bool last = step + 1 == hc.expected.size();
       // Adding refits from diagnose's screening fit with more iterations (what `compare
       // --add` does); found one after the other, the earlier fits absorbed part of the

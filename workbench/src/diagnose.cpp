@@ -12,6 +12,7 @@
 #include <optional>
 #include <stdexcept>
 #include <thread>
+#include <ctime>
 
 #include "deckhand/workbench/statistics.hpp"
 
@@ -19,7 +20,16 @@ namespace deckhand::workbench {
 
 namespace {
 
-// Counts and guards calls of a candidate's residual function.
+// CPU time of the calling thread (independent of the machine's load).
+double thread_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Counts and guards calls of a candidate's residual function, and sums the fit's critical
+// path: the CPU time of the evaluations that run one after the other, and of each parallel
+// group of evaluations its busiest thread (callers add it with add_critical).
 class Evaluator {
  public:
   Evaluator(const Candidate& c, Eigen::Index n) : c_(c), n_(n) {}
@@ -28,12 +38,29 @@ class Evaluator {
     if (!c_.residuals(p, r)) return false;
     return r.size() == n_ && r.allFinite();
   }
+  // One evaluation on the calling thread, its CPU time added to the critical path.
+  bool serial(const std::vector<double>& p, Eigen::VectorXd& r) const {
+    const double t0 = thread_cpu_s();
+    const bool ok = (*this)(p, r);
+    add_critical(thread_cpu_s() - t0);
+    return ok;
+  }
+  void add_critical(double cpu_s) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    critical_cpu_s_ += cpu_s;
+  }
   int count() const { return count_.load(); }
+  double critical_cpu_s() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return critical_cpu_s_;
+  }
 
  private:
   const Candidate& c_;
   Eigen::Index n_;
   mutable std::atomic<int> count_{0};
+  mutable std::mutex mutex_;
+  mutable double critical_cpu_s_ = 0.0;
 };
 
 // Forward-difference step of parameter j at p, pointing away from the nearer bound.
@@ -50,7 +77,10 @@ bool jacobian(const Evaluator& f, const std::vector<ParameterSpec>& spec, const 
   J.resize(r_p.size(), static_cast<Eigen::Index>(p.size()));
   std::atomic<bool> ok{true};
   std::atomic<std::size_t> next{0};
-  const auto work = [&] {
+  const int n_threads = std::max(1, std::min<int>(threads, static_cast<int>(p.size())));
+  std::vector<double> busy(static_cast<std::size_t>(n_threads), 0.0);  // CPU of each thread
+  const auto work = [&](int t) {
+    const double t0 = thread_cpu_s();
     Eigen::VectorXd r_h;
     for (std::size_t j = next++; j < p.size() && ok; j = next++) {
       std::vector<double> q = p;
@@ -58,34 +88,66 @@ bool jacobian(const Evaluator& f, const std::vector<ParameterSpec>& spec, const 
       q[j] += h;
       if (!f(q, r_h)) {
         ok = false;
-        return;
+        break;
       }
       J.col(static_cast<Eigen::Index>(j)) = (r_h - r_p) / h;
     }
+    busy[static_cast<std::size_t>(t)] = thread_cpu_s() - t0;
   };
-  const int n_threads = std::max(1, std::min<int>(threads, static_cast<int>(p.size())));
   std::vector<std::thread> pool;
-  for (int t = 1; t < n_threads; ++t) pool.emplace_back(work);
-  work();
+  for (int t = 1; t < n_threads; ++t) pool.emplace_back(work, t);
+  work(0);
   for (auto& t : pool) t.join();
+  f.add_critical(*std::max_element(busy.begin(), busy.end()));
   return ok;
+}
+
+// The point of the first finite-difference column at p (what jacobian() runs first).
+std::vector<double> first_column_point(const std::vector<ParameterSpec>& spec, const std::vector<double>& p,
+                                       double fraction) {
+  std::vector<double> q = p;
+  q[0] += fd_step(spec[0], p[0], fraction);
+  return q;
 }
 
 // Ceres cost with our own bounded forward differences (steps scaled by the bound range:
 // simulation outputs carry integrator noise, so a relative 1e-6 step would be useless).
+// speculative: while a residual-only evaluation (a line-search trial, a trust-region
+// candidate) runs, the first finite-difference column at that point runs on a second thread:
+// if Ceres accepts the point and asks for its Jacobian, that column is then an answer of the
+// runner's cache and the other columns take one round fewer; if not, it was run on a core that
+// would have been idle. The fit is the same evaluation for evaluation.
 class SimulationCost final : public ceres::CostFunction {
  public:
-  SimulationCost(const Evaluator& f, const std::vector<ParameterSpec>& spec, double fraction, int n, int threads)
-      : f_(f), spec_(spec), fraction_(fraction), threads_(threads) {
+  SimulationCost(const Evaluator& f, const std::vector<ParameterSpec>& spec, double fraction, int n, int threads,
+                 bool speculative)
+      : f_(f), spec_(spec), fraction_(fraction), threads_(threads), speculative_(speculative && threads > 1) {
     set_num_residuals(n);
     mutable_parameter_block_sizes()->push_back(static_cast<int>(spec.size()));
   }
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
     std::vector<double> p(parameters[0], parameters[0] + spec_.size());
     Eigen::VectorXd r;
-    if (!f_(p, r)) return false;
+    const bool want_jacobian = jacobians != nullptr && jacobians[0] != nullptr;
+    if (speculative_ && !want_jacobian) {
+      double spec_cpu = 0.0;
+      std::thread column([&] {
+        const double t0 = thread_cpu_s();
+        Eigen::VectorXd r_q;
+        (void)f_(first_column_point(spec_, p, fraction_), r_q);  // fills the runner's cache
+        spec_cpu = thread_cpu_s() - t0;
+      });
+      const double t0 = thread_cpu_s();
+      const bool ok = f_(p, r);
+      const double own_cpu = thread_cpu_s() - t0;
+      column.join();
+      f_.add_critical(std::max(own_cpu, spec_cpu));
+      if (!ok) return false;
+    } else if (!f_.serial(p, r)) {
+      return false;
+    }
     Eigen::Map<Eigen::VectorXd>(residuals, r.size()) = r;
-    if (jacobians != nullptr && jacobians[0] != nullptr) {
+    if (want_jacobian) {
       Eigen::MatrixXd J;
       if (!jacobian(f_, spec_, p, r, fraction_, J, threads_)) return false;
       // Ceres wants row-major n x k.
@@ -100,6 +162,21 @@ class SimulationCost final : public ceres::CostFunction {
   const std::vector<ParameterSpec>& spec_;
   double fraction_;
   int threads_;
+  bool speculative_;
+};
+
+// Ends a fit after a successful iteration that lowered the cost by less than `fraction` of it.
+class StallStop final : public ceres::IterationCallback {
+ public:
+  explicit StallStop(double fraction) : fraction_(fraction) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    if (s.iteration == 0 || !s.step_is_successful) return ceres::SOLVER_CONTINUE;
+    const double before = s.cost + s.cost_change;
+    return s.cost_change < fraction_ * before ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  double fraction_;
 };
 
 struct Screened {
@@ -127,9 +204,10 @@ Screened screen(const Candidate& c, const Eigen::VectorXd& r0, const DiagnoseOpt
   out.residual = r0;
   Eigen::VectorXd r_start;
   Eigen::MatrixXd J;
-  if (!f(p0, r_start) || !jacobian(f, c.parameters, p0, r_start, opt.step_fraction, J, jac_threads)) {
+  if (!f.serial(p0, r_start) || !jacobian(f, c.parameters, p0, r_start, opt.step_fraction, J, jac_threads)) {
     res.fit_message = "model failed at the start parameters";
     res.evaluations = f.count();
+    res.critical_cpu_s = f.critical_cpu_s();
     return out;
   }
   // Signature: how much of r0 the sensitivities can span, and the predicted change.
@@ -148,7 +226,7 @@ Screened screen(const Candidate& c, const Eigen::VectorXd& r0, const DiagnoseOpt
       q[j] = std::clamp(q[j] + d(static_cast<Eigen::Index>(j)), c.parameters[j].lower, c.parameters[j].upper);
     }
     Eigen::VectorXd r_q;
-    if (f(q, r_q) && r_q.squaredNorm() < rss_best) {
+    if (f.serial(q, r_q) && r_q.squaredNorm() < rss_best) {
       p = q;
       rss_best = r_q.squaredNorm();
       r_best = r_q;
@@ -159,7 +237,8 @@ Screened screen(const Candidate& c, const Eigen::VectorXd& r0, const DiagnoseOpt
   popt.cost_function_ownership = ceres::TAKE_OWNERSHIP;
   ceres::Problem problem(popt);
   std::vector<double> x = p;
-  problem.AddResidualBlock(new SimulationCost(f, c.parameters, opt.step_fraction, static_cast<int>(n), jac_threads),
+  problem.AddResidualBlock(new SimulationCost(f, c.parameters, opt.step_fraction, static_cast<int>(n), jac_threads,
+                                              opt.speculative_first_column),
                            nullptr, x.data());
   for (std::size_t j = 0; j < x.size(); ++j) {
     problem.SetParameterLowerBound(x.data(), static_cast<int>(j), c.parameters[j].lower);
@@ -181,12 +260,14 @@ Screened screen(const Candidate& c, const Eigen::VectorXd& r0, const DiagnoseOpt
   // effect only: in the screening's few iterations it changes which valley a fit ends in (the
   // wet-deck file's deck_mu screening fit then lost to camber).
   if (opt.cost_only_line_search) so.line_search_interpolation_type = ceres::QUADRATIC;
+  StallStop stall(opt.stall_fraction);
+  if (opt.stall_fraction > 0.0) so.callbacks.push_back(&stall);
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
   res.fit_ok = summary.IsSolutionUsable();
   res.fit_message = summary.message;
   Eigen::VectorXd r_fit;
-  if (res.fit_ok && f(x, r_fit) && r_fit.squaredNorm() <= rss_best) {
+  if (res.fit_ok && f.serial(x, r_fit) && r_fit.squaredNorm() <= rss_best) {
     p = x;
     rss_best = r_fit.squaredNorm();
     r_best = r_fit;
@@ -199,7 +280,7 @@ Screened screen(const Candidate& c, const Eigen::VectorXd& r0, const DiagnoseOpt
     po.start_step = opt.polish_start_fraction * (s.upper - s.lower);
     po.min_step = 0.1 * opt.step_fraction * (s.upper - s.lower);
     po.max_evaluations = opt.polish_evaluations;
-    const Polish1dPoint best = polish_1d([&](double v, Eigen::VectorXd& r) { return f({v}, r); }, po,
+    const Polish1dPoint best = polish_1d([&](double v, Eigen::VectorXd& r) { return f.serial({v}, r); }, po,
                                          Polish1dPoint{p[0], rss_best, r_best, 0});
     p[0] = best.x;
     rss_best = best.rss;
@@ -209,6 +290,7 @@ Screened screen(const Candidate& c, const Eigen::VectorXd& r0, const DiagnoseOpt
   res.rss = rss_best;
   out.residual = r_best;
   res.evaluations = f.count();
+  res.critical_cpu_s = f.critical_cpu_s();
   return out;
 }
 

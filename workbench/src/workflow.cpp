@@ -25,26 +25,42 @@ void restrict_candidates(DiagnoseProblem& problem, const std::vector<std::string
   problem.candidates = std::move(keep);
 }
 
+DiagnoseOptions add_fit_options(const AddOptions& options) {
+  DiagnoseOptions fit = options.fit;
+  fit.max_iterations = options.iteration_factor * options.fit.max_iterations;
+  fit.cost_only_line_search = true;
+  fit.speculative_first_column = options.speculative_first_column;
+  fit.stall_fraction = options.first_fit_stall_fraction;
+  return fit;
+}
+
+DiagnoseOptions add_refine_options(const AddOptions& options) {
+  DiagnoseOptions fit = add_fit_options(options);
+  fit.step_fraction = options.polish_step_fraction;
+  fit.polish_1d = true;
+  fit.stall_fraction = 0.0;
+  return fit;
+}
+
 AddedEffect add_effect(const ModelRunner& runner, const std::vector<Measurement>& measurements, const ModelSetup& base,
                        const std::string& candidate, const AddOptions& options) {
   const auto say = [&](const std::string& msg) {
     if (options.progress) options.progress(msg);
   };
-  DiagnoseOptions fit = options.fit;
-  fit.max_iterations = options.iteration_factor * options.fit.max_iterations;
-  fit.cost_only_line_search = true;
+  const DiagnoseOptions fit = add_fit_options(options);
   say("adding " + candidate + ": fitting its parameters to the measurement (" + std::to_string(fit.max_iterations) +
       " iterations)");
-  AddedEffect a = fit_and_add(runner, measurements, base, candidate, fit);
+  const AddedEffect a = fit_and_add(runner, measurements, base, candidate, fit);
   std::string values;
   for (std::size_t j = 0; j < a.parameters.size(); ++j) {
     values += (j ? ", " : "") + a.parameters[j].name + " = " + std::to_string(a.fitted[j]);
   }
+  const DiagnoseOptions refine = add_refine_options(options);
   say("  " + a.candidate + " (" + values + ") after the first fit; refining from there with a finer step (" +
-      std::to_string(fit.max_iterations) + " iterations)");
-  fit.step_fraction = options.polish_step_fraction;
-  fit.polish_1d = true;
-  return refine_added(runner, measurements, base, {a}, fit).front();
+      std::to_string(refine.max_iterations) + " iterations)");
+  AddedEffect out = refine_added(runner, measurements, base, {a}, refine).front();
+  out.critical_cpu_s += a.critical_cpu_s;
+  return out;
 }
 
 namespace {
@@ -114,6 +130,7 @@ AddedEffect fit_one(const ModelRunner& runner, const std::vector<Measurement>& m
   a.parameters = c.parameters;
   a.fitted = c.fitted;
   a.error_reduction = c.error_reduction;
+  a.critical_cpu_s = c.critical_cpu_s;
   a.setup = setup_with(base, want, c.parameters, c.fitted);
   return a;
 }

@@ -122,6 +122,15 @@ struct DiagnoseOptions {
   // instead of cubically (a finite-difference gradient, k + 1 runs per trial). Set for the fits
   // of an added effect (workflow.cpp); the screening keeps the cubic search.
   bool cost_only_line_search = false;
+  // With threads > 1: each residual-only evaluation of the fit (a line-search trial) also runs
+  // the first finite-difference column at its point on a second thread, so that an accepted
+  // point's Jacobian takes one round fewer (diagnose.cpp, SimulationCost). The same fit; costs
+  // CPU (the columns of rejected trials) on a core that would be idle. Set for an added effect.
+  bool speculative_first_column = false;
+  // > 0: the fit ends after a successful iteration that lowers the cost by less than this
+  // fraction of it (the first fit of an added effect: a start for the refinement, which gains
+  // more from the finer step than from more coarse iterations). 0: the iteration limit only.
+  double stall_fraction = 0.0;
   bool polish_1d = false;
   int polish_evaluations = 32;
   double polish_start_fraction = 0.02;
@@ -159,6 +168,9 @@ struct CandidateResult {
   std::vector<double> signature;           // s = J d: the residual change it predicts (length n)
   std::vector<std::string> confounded_with;
   int evaluations = 0;                     // residual-function calls
+  double critical_cpu_s = 0.0;             // CPU time along the fit's critical path: the serial
+                                           // evaluations plus, per parallel group, its busiest
+                                           // thread (the fit's wall time on idle cores)
   bool fit_ok = false;
   std::string fit_message;
 };

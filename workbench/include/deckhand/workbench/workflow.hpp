@@ -19,6 +19,7 @@ struct AddedEffect {
   std::vector<double> fitted;
   double error_reduction = 0.0;           // 1 - RSS/RSS0 over all files
   ModelSetup setup;                       // base + the candidate at `fitted`
+  double critical_cpu_s = 0.0;            // CPU along the fit's critical path (CandidateResult)
 };
 
 // Throws std::invalid_argument naming the known candidates if `candidate` is not one of
@@ -36,9 +37,9 @@ std::vector<AddedEffect> refine_added(const ModelRunner& runner, const std::vect
                                       const ModelSetup& base, std::vector<AddedEffect> added,
                                       const DiagnoseOptions& options = {}, const ParameterCandidateOptions& params = {});
 
-// What `deckhand compare --add` does with one candidate: a fit on top of `base` with
+// What `deckhand compare --add` does with one candidate: a fit on top of `base` with at most
 // iteration_factor x fit.max_iterations (one candidate: affordable to fit to convergence),
-// then a refinement warm-started from there with as many iterations and the finer
+// ending early once it stalls (first_fit_stall_fraction), then a refinement warm-started from there with as many iterations and the finer
 // finite-difference step polish_step_fraction (a sliding deck makes the probe force feel mu
 // at the 1e-3 level) and, for one parameter, the 1-D polish. With fit.threads > 1 the
 // finite-difference columns run in parallel.
@@ -46,10 +47,27 @@ struct AddOptions {
   DiagnoseOptions fit;
   int iteration_factor = 3;
   double polish_step_fraction = 1e-4;
+  // With fit.threads > 1, line-search trials also run the first finite-difference column at
+  // their point on the second thread (DiagnoseOptions::speculative_first_column): the same fit,
+  // one round fewer per Jacobian of an accepted point, more CPU.
+  bool speculative_first_column = true;
+  // The first fit ends once an iteration gains less than this fraction of the cost
+  // (DiagnoseOptions::stall_fraction; 0: all its iterations): on the 30 s turn-slip bench file
+  // its iterations 3-5 took the cost 2.25e5 -> 2.24e5 for ~16 simulations, and the refinement
+  // from where it stalled ended about as low (1.69e4 against 1.66e4, docs/workbench.md).
+  double first_fit_stall_fraction = 0.05;
   std::function<void(const std::string&)> progress;  // one line per stage (may be empty)
 };
 AddedEffect add_effect(const ModelRunner& runner, const std::vector<Measurement>& measurements, const ModelSetup& base,
                        const std::string& candidate, const AddOptions& options = {});
+
+// The fit options of add_effect's two stages: the first fit (iteration_factor x
+// fit.max_iterations iterations, the cost-only line search) and the refinement (the same
+// with the step polish_step_fraction and the 1-D polish). A caller that already has a first
+// fit (diagnose's screening) refines it with add_refine_options and refine_added, as
+// `compare --add` would.
+DiagnoseOptions add_fit_options(const AddOptions& options);
+DiagnoseOptions add_refine_options(const AddOptions& options);
 
 // base + every addition at its fitted values.
 ModelSetup setup_with_all(const ModelSetup& base, const std::vector<AddedEffect>& added);
