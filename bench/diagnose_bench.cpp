@@ -13,8 +13,7 @@
 //                           /0 the same with the former polyline inputs (restart per knot);
 //  BM_TurnSlipRun30s        the same with turn slip on;
 //  BM_CompareAddTurnSlip30s what `deckhand compare t30.csv --add turn_slip --threads 2` does
-//                           (/1; /0 as in session 6: no speculative first column, no early
-//                           end of the first fit when it stalls);
+//                           (/1; /0 as in session 6: without the speculative first column);
 //  BM_Diagnose30s           what `deckhand diagnose t30.csv --threads 2` does (every candidate);
 //  BM_DiagnoseTenCandidates60s.
 // Counters: wall (the benchmark's real time) and cpu_s, the process CPU time of the work
@@ -202,10 +201,7 @@ void BM_CompareAddTurnSlip30s(benchmark::State& state) {
     const wb::CompareResult base = wb::compare(ms.front(), runner.run(ms.front(), {}));
     wb::AddOptions opt;  // as run_compare sets them
     opt.fit = cli_options();
-    if (state.range(0) == 0) {  // the add of session 6: every first-fit iteration, no speculation
-      opt.speculative_first_column = false;
-      opt.first_fit_stall_fraction = 0.0;
-    }
+    opt.speculative_first_column = state.range(0) != 0;
     std::vector<std::size_t> at_stage;  // simulations when each stage starts
     opt.progress = [&](const std::string&) { at_stage.push_back(runner.statistics().simulations); };
     const wb::AddedEffect a = wb::add_effect(runner, ms, {}, "turn_slip", opt);

@@ -568,3 +568,44 @@ TEST(Diagnose, OneCandidateFittedWithParallelColumnsMatchesTheSerialFit) {
   for (int j = 0; j < 3; ++j) EXPECT_NEAR(b.candidates.front().fitted[static_cast<std::size_t>(j)], kTrue[j], 5.0);
   (void)reported;  // the progress callback's call is not checked here yet (see the report)
 }
+
+TEST(Diagnose, SpeculativeFirstColumnLeavesTheFitUnchanged) {
+  // The add's fits (cost-only line search) with the first finite-difference column of every
+  // cost-only trial run ahead on the second thread: the same fit, evaluation for evaluation,
+  // as without; the speculative columns are extra calls of the residual function (answered
+  // from a cache like the runner's when Ceres then asks for that Jacobian).
+  const auto t = times();
+  const auto y = measure(Truth{});
+  constexpr double kTrue[] = {40.0, -25.0, 60.0};
+  wb::Candidate three;
+  three.name = "three";
+  for (int j = 0; j < 3; ++j) three.parameters.push_back({"a" + std::to_string(j), "N", -100.0, 100.0, 0.0});
+  // Nonlinear in a0 so that the fit takes several iterations and line-search trials.
+  three.residuals = [t, y, kTrue](const std::vector<double>& p, Eigen::VectorXd& r) {
+    r = residual(Truth{}, y);
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const double ti = t[i];
+      const double add = std::sin(0.002 * (p[0] - kTrue[0]) * ti) * 30.0 + (p[1] - kTrue[1]) * std::cos(0.1 * ti) +
+                         (p[2] - kTrue[2]) * std::sin(0.07 * ti + 1.0);
+      r(static_cast<Eigen::Index>(i)) += add / kSigma;
+    }
+    return true;
+  };
+  wb::DiagnoseProblem p;
+  ASSERT_TRUE(three.residuals({0.0, 0.0, 0.0}, p.baseline_residual));
+  p.candidates = {three};
+  wb::DiagnoseOptions plain;
+  plain.threads = 2;
+  plain.cost_only_line_search = true;
+  plain.max_iterations = 18;
+  wb::DiagnoseOptions speculative = plain;
+  speculative.speculative_first_column = true;
+  const auto a = wb::diagnose(p, plain);
+  const auto b = wb::diagnose(p, speculative);
+  ASSERT_EQ(b.candidates.size(), 1u);
+  EXPECT_EQ(a.candidates.front().fitted, b.candidates.front().fitted);
+  EXPECT_EQ(a.candidates.front().rss, b.candidates.front().rss);
+  EXPECT_GT(b.candidates.front().evaluations, a.candidates.front().evaluations);  // the speculative columns ran
+  EXPECT_GT(b.candidates.front().critical_cpu_s, 0.0);
+  EXPECT_LE(b.candidates.front().rss, a.candidates.front().rss);
+}

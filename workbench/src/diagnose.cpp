@@ -165,20 +165,6 @@ class SimulationCost final : public ceres::CostFunction {
   bool speculative_;
 };
 
-// Ends a fit after a successful iteration that lowered the cost by less than `fraction` of it.
-class StallStop final : public ceres::IterationCallback {
- public:
-  explicit StallStop(double fraction) : fraction_(fraction) {}
-  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
-    if (s.iteration == 0 || !s.step_is_successful) return ceres::SOLVER_CONTINUE;
-    const double before = s.cost + s.cost_change;
-    return s.cost_change < fraction_ * before ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
-  }
-
- private:
-  double fraction_;
-};
-
 struct Screened {
   CandidateResult result;
   Eigen::VectorXd signature;
@@ -260,8 +246,6 @@ Screened screen(const Candidate& c, const Eigen::VectorXd& r0, const DiagnoseOpt
   // effect only: in the screening's few iterations it changes which valley a fit ends in (the
   // wet-deck file's deck_mu screening fit then lost to camber).
   if (opt.cost_only_line_search) so.line_search_interpolation_type = ceres::QUADRATIC;
-  StallStop stall(opt.stall_fraction);
-  if (opt.stall_fraction > 0.0) so.callbacks.push_back(&stall);
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
   res.fit_ok = summary.IsSolutionUsable();

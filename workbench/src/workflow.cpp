@@ -30,7 +30,6 @@ DiagnoseOptions add_fit_options(const AddOptions& options) {
   fit.max_iterations = options.iteration_factor * options.fit.max_iterations;
   fit.cost_only_line_search = true;
   fit.speculative_first_column = options.speculative_first_column;
-  fit.stall_fraction = options.first_fit_stall_fraction;
   return fit;
 }
 
@@ -38,7 +37,6 @@ DiagnoseOptions add_refine_options(const AddOptions& options) {
   DiagnoseOptions fit = add_fit_options(options);
   fit.step_fraction = options.polish_step_fraction;
   fit.polish_1d = true;
-  fit.stall_fraction = 0.0;
   return fit;
 }
 

@@ -127,10 +127,6 @@ struct DiagnoseOptions {
   // point's Jacobian takes one round fewer (diagnose.cpp, SimulationCost). The same fit; costs
   // CPU (the columns of rejected trials) on a core that would be idle. Set for an added effect.
   bool speculative_first_column = false;
-  // > 0: the fit ends after a successful iteration that lowers the cost by less than this
-  // fraction of it (the first fit of an added effect: a start for the refinement, which gains
-  // more from the finer step than from more coarse iterations). 0: the iteration limit only.
-  double stall_fraction = 0.0;
   bool polish_1d = false;
   int polish_evaluations = 32;
   double polish_start_fraction = 0.02;

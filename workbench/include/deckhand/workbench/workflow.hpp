@@ -37,9 +37,9 @@ std::vector<AddedEffect> refine_added(const ModelRunner& runner, const std::vect
                                       const ModelSetup& base, std::vector<AddedEffect> added,
                                       const DiagnoseOptions& options = {}, const ParameterCandidateOptions& params = {});
 
-// What `deckhand compare --add` does with one candidate: a fit on top of `base` with at most
+// What `deckhand compare --add` does with one candidate: a fit on top of `base` with
 // iteration_factor x fit.max_iterations (one candidate: affordable to fit to convergence),
-// ending early once it stalls (first_fit_stall_fraction), then a refinement warm-started from there with as many iterations and the finer
+// then a refinement warm-started from there with as many iterations and the finer
 // finite-difference step polish_step_fraction (a sliding deck makes the probe force feel mu
 // at the 1e-3 level) and, for one parameter, the 1-D polish. With fit.threads > 1 the
 // finite-difference columns run in parallel.
@@ -51,11 +51,6 @@ struct AddOptions {
   // their point on the second thread (DiagnoseOptions::speculative_first_column): the same fit,
   // one round fewer per Jacobian of an accepted point, more CPU.
   bool speculative_first_column = true;
-  // The first fit ends once an iteration gains less than this fraction of the cost
-  // (DiagnoseOptions::stall_fraction; 0: all its iterations): on the 30 s turn-slip bench file
-  // its iterations 3-5 took the cost 2.25e5 -> 2.24e5 for ~16 simulations, and the refinement
-  // from where it stalled ended about as low (1.69e4 against 1.66e4, docs/workbench.md).
-  double first_fit_stall_fraction = 0.05;
   std::function<void(const std::string&)> progress;  // one line per stage (may be empty)
 };
 AddedEffect add_effect(const ModelRunner& runner, const std::vector<Measurement>& measurements, const ModelSetup& base,
