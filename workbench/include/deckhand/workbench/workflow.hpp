@@ -19,6 +19,7 @@ struct AddedEffect {
   std::vector<double> fitted;
   double error_reduction = 0.0;           // 1 - RSS/RSS0 over all files
   ModelSetup setup;                       // base + the candidate at `fitted`
+  double critical_cpu_s = 0.0;            // CPU along the fit's critical path (CandidateResult)
 };
 
 // Throws std::invalid_argument naming the known candidates if `candidate` is not one of
@@ -46,10 +47,22 @@ struct AddOptions {
   DiagnoseOptions fit;
   int iteration_factor = 3;
   double polish_step_fraction = 1e-4;
+  // With fit.threads > 1, line-search trials also run the first finite-difference column at
+  // their point on the second thread (DiagnoseOptions::speculative_first_column): the same fit,
+  // one round fewer per Jacobian of an accepted point, more CPU.
+  bool speculative_first_column = true;
   std::function<void(const std::string&)> progress;  // one line per stage (may be empty)
 };
 AddedEffect add_effect(const ModelRunner& runner, const std::vector<Measurement>& measurements, const ModelSetup& base,
                        const std::string& candidate, const AddOptions& options = {});
+
+// The fit options of add_effect's two stages: the first fit (iteration_factor x
+// fit.max_iterations iterations, the cost-only line search) and the refinement (the same
+// with the step polish_step_fraction and the 1-D polish). A caller that already has a first
+// fit (diagnose's screening) refines it with add_refine_options and refine_added, as
+// `compare --add` would.
+DiagnoseOptions add_fit_options(const AddOptions& options);
+DiagnoseOptions add_refine_options(const AddOptions& options);
 
 // base + every addition at its fitted values.
 ModelSetup setup_with_all(const ModelSetup& base, const std::vector<AddedEffect>& added);
