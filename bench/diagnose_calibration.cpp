@@ -131,6 +131,13 @@ int main(int argc, char** argv) {
       const wb::DiagnoseResult d = wb::diagnose(study.problem, opt);
       verdict = d.verdict;
       confidence = d.confidence;
+      // The screening's statistics, one line: enough to recompute the posterior offline.
+      std::printf("stats %d n %zu n_eff %.3f rss0 %.6g within_noise %d eta %.6g excess %.6g", i, d.samples, d.effective_samples,
+                  d.rss_baseline, d.within_noise ? 1 : 0, d.model_error_tempering, d.model_error_excess);
+      for (const auto& cr : d.candidates) {
+        std::printf(" | %s k %zu rss %.6g sig %d", cr.name.c_str(), cr.parameters.size(), cr.rss, cr.signature_present ? 1 : 0);
+      }
+      std::printf("\n");
       right = d.verdict == tr.expected;
     } catch (const std::exception& e) {
       std::printf("case %2d failed: %s\n", i, e.what());

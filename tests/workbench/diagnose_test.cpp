@@ -121,6 +121,14 @@ TEST(Statistics, ChiSquareMatchesClosedFormsAndTables) {
   EXPECT_NEAR(wb::chi_square_upper_tail(200.0, 2.0) / std::exp(-100.0), 1.0, 1e-10);
 }
 
+TEST(Statistics, ChiSquareQuantileInvertsTheCdf) {
+  EXPECT_NEAR(wb::chi_square_quantile(0.95, 1.0), 3.841459, 1e-6);   // tables
+  EXPECT_NEAR(wb::chi_square_quantile(0.95, 10.0), 18.307038, 1e-6);
+  EXPECT_NEAR(wb::chi_square_quantile(0.5, 2.0), 2.0 * std::log(2.0), 1e-10);  // dof 2: exponential median
+  for (double p : {0.01, 0.5, 0.95}) EXPECT_NEAR(wb::chi_square_cdf(wb::chi_square_quantile(p, 2000.0), 2000.0), p, 1e-9);
+  EXPECT_THROW(wb::chi_square_quantile(1.0, 3.0), std::invalid_argument);
+}
+
 TEST(Statistics, HolmAdjustmentByHand) {
   // p = 0.01, 0.04, 0.03 (m = 3): sorted 0.01*3 = 0.03, 0.03*2 = 0.06, max(0.06, 0.04*1) = 0.06
   const auto a = wb::holm_adjust({0.01, 0.04, 0.03});
@@ -342,6 +350,7 @@ TEST(Diagnose, AManyParameterCandidateDoesNotBeatNothingOnPureNoise) {
     EXPECT_GT(c.delta_bic, 0.0);             // ... and the penalty outweighs it
     EXPECT_GT(r.posterior_none, c.posterior);
     EXPECT_EQ(r.verdict, "none");
+    EXPECT_EQ(r.model_error_tempering, 1.0);  // only noise left: the weights are the BIC's
   }
 }
 
@@ -608,4 +617,67 @@ TEST(Diagnose, SpeculativeFirstColumnLeavesTheFitUnchanged) {
   EXPECT_GT(b.candidates.front().evaluations, a.candidates.front().evaluations);  // the speculative columns ran
   EXPECT_GT(b.candidates.front().critical_cpu_s, 0.0);
   EXPECT_LE(b.candidates.front().rss, a.candidates.front().rss);
+
+TEST(Diagnose, ConfidenceDropsWhenTheVerdictExplainsOnlyPartOfTheErrorBeyondNoise) {
+  // Truth: castor friction (a candidate) plus a swivel transient the catalogue lacks. Castor
+  // friction is there and is named, but the error it leaves above the noise is as large as
+  // what it explains: that model error could just as well lie along its correction, so the
+  // stated confidence must fall far below the ~100 % the plain BIC weights give.
+  const auto t = times();
+  const auto catalogue_without_swivel = [](const std::vector<double>& y) {
+    auto p = problem_for(Truth{}, y);
+    p.candidates.erase(p.candidates.begin() + 1);  // turn_slip (the swivel shape)
+    return p;
+  };
+  Truth truth;
+  truth.castor_N = 30.0;
+  truth.swivel_N = 70.0;
+  const auto y = measure(truth);
+  const auto p = catalogue_without_swivel(y);
+  wb::DiagnoseOptions plain;
+  plain.model_error_term = false;
+  const auto before = wb::diagnose(p, plain);
+  const auto after = wb::diagnose(p);
+  ASSERT_EQ(before.verdict, "castor_friction");
+  EXPECT_EQ(after.verdict, before.verdict);  // the verdict and the ranking do not change
+  ASSERT_EQ(after.candidates.size(), before.candidates.size());
+  for (std::size_t i = 0; i < after.candidates.size(); ++i) EXPECT_EQ(after.candidates[i].name, before.candidates[i].name);
+  EXPECT_GT(before.confidence, 0.95);  // the BIC weights alone: "certain"
+  EXPECT_LT(after.confidence, 0.6);
+  ASSERT_TRUE(after.unexplained_excess.has_value());
+  EXPECT_GT(*after.unexplained_excess, 0.4);
+  // The excess is the swivel's energy in noise units (independent of the fit), less the
+  // noise quantile's margin above n: ~ sum (70 swivel / sigma)^2 - (q95 - n).
+  double swivel_energy = 0.0;
+  for (double x : t) swivel_energy += std::pow(70.0 * swivel_shape(x) / kSigma, 2);
+  const double n = static_cast<double>(t.size());
+  EXPECT_NEAR(after.model_error_excess, swivel_energy - (wb::chi_square_quantile(0.95, n) - n), 0.1 * swivel_energy);
+  EXPECT_LT(after.model_error_tempering, 0.2);
+  // Less missing, more confidence; nothing missing, the full confidence.
+  double last = after.confidence;
+  for (double missing_N : {25.0, 0.0}) {
+    SCOPED_TRACE(missing_N);
+    truth.swivel_N = missing_N;
+    const auto r = wb::diagnose(catalogue_without_swivel(measure(truth)));
+    EXPECT_EQ(r.verdict, "castor_friction");
+    EXPECT_GT(r.confidence, last);
+    last = r.confidence;
+  }
+  EXPECT_GT(last, 0.99);
+}
+
+TEST(Diagnose, AnExactlyRepresentableHiddenEffectKeepsItsConfidence) {
+  // Perfect model: the hidden effect is a candidate and only noise remains after it, so
+  // there is no model error to temper with and the weights are the plain BIC weights.
+  Truth truth;
+  truth.castor_N = 20.0;
+  const auto y = measure(truth);
+  const auto r = wb::diagnose(problem_for(Truth{}, y));
+  EXPECT_EQ(r.verdict, "castor_friction");
+  EXPECT_EQ(r.model_error_excess, 0.0);
+  EXPECT_EQ(r.model_error_tempering, 1.0);
+  EXPECT_GT(r.confidence, 0.99);
+  wb::DiagnoseOptions plain;
+  plain.model_error_term = false;
+  EXPECT_DOUBLE_EQ(wb::diagnose(problem_for(Truth{}, y), plain).confidence, r.confidence);
 }

@@ -443,17 +443,36 @@ DiagnoseResult diagnose(const DiagnoseProblem& problem, const DiagnoseOptions& o
   // their own signature (log-sum-exp for stability). One without it is not an explanation of
   // this file (it absorbs residual that is not its kind), so it takes no weight: otherwise its
   // BIC would leave the verdict, "none" included, with a confidence near 0.
+  // Model error: what the best of these hypotheses leaves above the noise's 1 - alpha
+  // quantile is error no candidate explains; it can fall on the candidates' corrections as
+  // readily as anywhere, so it widens every comparison (see "Model error" in the header):
+  // the weights use eta * dBIC, eta = s2 / (s2 + E), s2 = RSS_best / n_eff.
+  {
+    double rss_best = out.rss_baseline;
+    for (const auto& s : screened) {
+      if (s.result.signature_present) rss_best = std::min(rss_best, s.result.rss);
+    }
+    if (problem.noise_known) {
+      const double floor = chi_square_quantile(1.0 - opt.noise_significance, n_samples);
+      out.model_error_excess = std::max(0.0, rss_best - floor);
+    }
+    if (opt.model_error_term && out.model_error_excess > 0.0) {
+      const double s2 = rss_best / n;
+      out.model_error_tempering = s2 / (s2 + out.model_error_excess);
+    }
+  }
+  const double eta = out.model_error_tempering;
   double min_half = 0.0;  // none: dBIC = 0
   for (const auto& s : screened) {
-    if (s.result.signature_present) min_half = std::min(min_half, 0.5 * s.result.delta_bic);
+    if (s.result.signature_present) min_half = std::min(min_half, 0.5 * eta * s.result.delta_bic);
   }
   double z = std::exp(-(0.0 - min_half));
   for (const auto& s : screened) {
-    if (s.result.signature_present) z += std::exp(-(0.5 * s.result.delta_bic - min_half));
+    if (s.result.signature_present) z += std::exp(-(0.5 * eta * s.result.delta_bic - min_half));
   }
   out.posterior_none = std::exp(min_half) / z;
   for (auto& s : screened) {
-    s.result.posterior = s.result.signature_present ? std::exp(-(0.5 * s.result.delta_bic - min_half)) / z : 0.0;
+    s.result.posterior = s.result.signature_present ? std::exp(-(0.5 * eta * s.result.delta_bic - min_half)) / z : 0.0;
   }
   // Confounding.
   for (std::size_t i = 0; i < m; ++i) {

@@ -70,6 +70,18 @@ double chi_square_upper_tail(double x, double dof) {
   return upper_gamma_q_cf(a, hx);  // no cancellation in the far tail
 }
 
+double chi_square_quantile(double p, double dof) {
+  if (!(p > 0.0 && p < 1.0) || !(dof > 0.0)) throw std::invalid_argument("chi_square_quantile: needs 0 < p < 1 and dof > 0");
+  double lo = 0.0;
+  double hi = std::max(1.0, dof);
+  while (chi_square_cdf(hi, dof) < p) hi *= 2.0;
+  for (int it = 0; it < 200 && hi - lo > 1e-12 * hi; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (chi_square_cdf(mid, dof) < p ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 std::vector<double> holm_adjust(const std::vector<double>& p) {
   const std::size_t m = p.size();
   std::vector<std::size_t> order(m);

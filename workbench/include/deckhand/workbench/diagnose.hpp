@@ -44,11 +44,28 @@
 // best-ranked significant one. Ranking by dBIC. Confidence: BIC weights exp(-dBIC/2),
 // normalised over the baseline ("none", dBIC = 0) and the candidates that may be the verdict
 // (a local one without its signature gets weight 0) — an approximate posterior probability
-// (Kass & Raftery 1995). The verdict states the fraction of the
+// (Kass & Raftery 1995), tempered for model error (below). The verdict states the fraction of the
 // error (and of the error above the noise) it leaves unexplained, and whether the runner-up
 // is separable by this file: not if its dBIC is within separable_delta_bic of the verdict's
 // (6: "strong" evidence, Kass & Raftery), then with the manoeuvre phase where the two
 // predicted corrections differ most.
+// Model error: the BIC weights compare the candidates with each other as if, beside the
+// winner, only noise were left. Whatever the best admissible hypothesis leaves above the
+// noise (E = RSS_best minus the chi-square 1 - noise_significance quantile of n: zero when
+// that residual passes the within-noise test) is error of the model that no candidate
+// explains, a fixed function, not noise: it can lie along the difference of two candidates'
+// corrections (model error in the same physics does) and then moves their RSS difference
+// by up to about E (a candidate absorbs part of it, cross terms 2 <delta, ds>), however many
+// samples there are. The weights' log-likelihood differences dRSS / (2 s2), s2 = RSS_best /
+// n_eff (the unknown-scale Gaussian on n_eff samples), therefore get E as one more variance:
+// dRSS / (2 (s2 + E)), i.e. every dBIC in the weights is multiplied by
+// eta = s2 / (s2 + E) (a power posterior; the form of the coarsened posterior of Miller &
+// Dunson, JASA 2019, with the discrepancy measured on the file). eta = 1 when the best
+// hypothesis leaves only noise; when model error dominates, two hypotheses' weights differ by
+// exp(dRSS / 2E): by how much of the unexplained misfit their difference amounts to. The
+// weights stay a monotone function of dBIC, so ranking, tests and verdict are unchanged;
+// only the stated confidence (and posterior_none) changes. Noise unknown: eta = 1 (E cannot
+// be told from noise).
 #pragma once
 
 #include <Eigen/Dense>
@@ -113,6 +130,7 @@ struct DiagnoseOptions {
   // than threads, the finite-difference columns of each fit run in parallel too.
   int threads = 1;
   bool effective_samples = true;       // n_eff from the residual autocorrelation (false: n)
+  bool model_error_term = true;        // temper the BIC weights by the unexplained excess (false: eta = 1)
   double signature_fraction = 0.7;     // local candidates must explain this much of their channel's excess
   double separable_delta_bic = 6.0;    // runner-up within this dBIC of the verdict: not separable
   // One-parameter candidates: after the LM fit, the derivative-free polish of polish_1d.hpp
@@ -188,6 +206,11 @@ struct DiagnoseResult {
   std::optional<double> noise_p_value;     // chi-square upper tail of RSS0 (noise known)
   bool within_noise = false;
   double posterior_none = 0.0;
+  // Model error (noise known): E = max(0, RSS_best - chi2 quantile(1 - noise_significance, n)),
+  // RSS_best the smallest RSS of none and the candidates that may be the verdict, and the
+  // tempering eta = s2 / (s2 + E), s2 = RSS_best / n_eff, of the BIC weights (1: no model error).
+  double model_error_excess = 0.0;
+  double model_error_tempering = 1.0;
   std::vector<CandidateResult> candidates;  // ranked, best first
   std::vector<ConfoundedPair> confounded;
 };

@@ -14,6 +14,8 @@ double regularized_gamma_p(double a, double x);
 // Chi-square distribution with `dof` degrees of freedom: CDF and upper tail P(X >= x).
 double chi_square_cdf(double x, double dof);
 double chi_square_upper_tail(double x, double dof);
+// The x with chi_square_cdf(x, dof) = p, 0 < p < 1 (bisection on the CDF to 1e-12 relative).
+double chi_square_quantile(double p, double dof);
 
 // Holm-Bonferroni step-down adjusted p-values (Holm 1979, Scand. J. Statist. 6:65-70):
 // sort ascending, p_adj(i) = max_{j<=i} min(1, (m - j) p_(j)) with j from 0; returned in
