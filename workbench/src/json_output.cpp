@@ -59,6 +59,8 @@ nlohmann::json diagnose_to_json(const DiagnoseResult& r) {
   doc["noise_p_value"] = opt(r.noise_p_value);
   doc["within_noise"] = r.within_noise;
   doc["posterior_none"] = num(r.posterior_none);
+  doc["model_error_excess"] = num(r.model_error_excess);
+  doc["model_error_tempering"] = num(r.model_error_tempering);
   doc["effective_samples"] = num(r.effective_samples);
   doc["autocorrelation_time"] = num(r.autocorrelation_time);
   doc["unexplained_fraction"] = num(r.unexplained_fraction);

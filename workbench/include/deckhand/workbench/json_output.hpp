@@ -6,7 +6,8 @@
 //   "theil_u","theil_bias_share","theil_variance_share","theil_covariance_share",
 //   "noise_sigma","rms_over_noise"}...],"worst_windows":[{"start_s","end_s","energy","share","phase"}]}
 // diagnose: {"kind":"diagnose","verdict","reason","confidence","samples","rss_baseline",
-//   "noise_p_value","within_noise","posterior_none","candidates":[{"rank","name",
+//   "noise_p_value","within_noise","posterior_none","model_error_excess",
+//   "model_error_tempering","candidates":[{"rank","name",
 //   "parameters":{name:{"value","unit","lower","upper","start"}},"error_reduction",
 //   "rms_reduction","delta_bic","lr_statistic","p_value","p_adjusted","significant",
 //   "signature_match","posterior","confounded_with":[...],"evaluations"}],
