@@ -642,6 +642,9 @@ TEST(Diagnose, ConfidenceDropsWhenTheVerdictExplainsOnlyPartOfTheErrorBeyondNois
   EXPECT_EQ(after.verdict, before.verdict);  // the verdict and the ranking do not change
   ASSERT_EQ(after.candidates.size(), before.candidates.size());
   for (std::size_t i = 0; i < after.candidates.size(); ++i) EXPECT_EQ(after.candidates[i].name, before.candidates[i].name);
+  std::printf("[model error] plain BIC weights %.3f, with the model-error term %.3f (eta %.3g, E %.0f, %.0f %% of the excess unexplained)\n",
+              before.confidence, after.confidence, after.model_error_tempering, after.model_error_excess,
+              100.0 * after.unexplained_excess.value_or(NAN));
   EXPECT_GT(before.confidence, 0.95);  // the BIC weights alone: "certain"
   EXPECT_LT(after.confidence, 0.6);
   ASSERT_TRUE(after.unexplained_excess.has_value());
