@@ -215,7 +215,11 @@ void add_diagnose_section(report::HtmlReport& page, const DiagnoseResult& d, con
   page.heading("Diagnose");
   std::string verdict = d.verdict == "none" ? "Nothing is missing: " + d.reason
                                             : "Missing: " + d.verdict + " (" + d.reason + ")";
-  verdict += ". Confidence " + report::format_number(100.0 * d.confidence, 3) + "% (BIC weights).";
+  verdict += ". Confidence " + report::format_number(100.0 * d.confidence, 3) + "% (BIC weights";
+  if (d.model_error_tempering < 1.0) {
+    verdict += ", widened by the unexplained model error: eta " + report::format_number(d.model_error_tempering, 3);
+  }
+  verdict += ").";
   if (d.noise_p_value) verdict += " Noise test p = " + report::format_number(*d.noise_p_value, 3) + ".";
   page.paragraph(verdict);
   page.table(diagnose_table(d));
