@@ -617,6 +617,7 @@ TEST(Diagnose, SpeculativeFirstColumnLeavesTheFitUnchanged) {
   EXPECT_GT(b.candidates.front().evaluations, a.candidates.front().evaluations);  // the speculative columns ran
   EXPECT_GT(b.candidates.front().critical_cpu_s, 0.0);
   EXPECT_LE(b.candidates.front().rss, a.candidates.front().rss);
+}
 
 TEST(Diagnose, ConfidenceDropsWhenTheVerdictExplainsOnlyPartOfTheErrorBeyondNoise) {
   // Truth: castor friction (a candidate) plus a swivel transient the catalogue lacks. Castor
