@@ -558,6 +558,53 @@ struct MfFixture {
   }
 };
 
+// The force of every step is the steady model at that step's transient slips (kappa', alpha',
+// camber; no yaw rate, so phi = 0 and no twist), also with turn slip on, where the aligning moment's
+// gamma = 0 pure curve (4.E74) is the inversion's last curve value: the two routes differ in the
+// rounding of tan(atan(S)) only. A manoeuvre through the ascending branch, past the peak, braking
+// and driving, both rolling directions; steps below 0.01 m/s are skipped (the transient model blends
+// the rolling directions there, contact_point_transient.hpp).
+TEST(TransientTireWithMagicFormula, EveryStepsForceIsTheSteadyModelAtItsTransientSlips) {
+  MfFixture f;
+  constexpr double kRoundingTol = 1e-9;   // relative to Fz (Fz R0 for Mz)
+  for (bool turn_slip : {false, true}) {
+    TransientOptions o = bare_options();
+    o.steady.turn_slip = turn_slip;
+    TransientState s;
+    TransientOutput out;
+    int compared = 0, past_peak = 0;
+    const double peak_alpha = f.steady->characteristics(f.data.mf.FNOMIN, f.data.mf.reference_mu, o.steady).peak_alpha_rad;
+    for (int i = 0; i < 6000; ++i) {
+      const double t = 1e-3 * i;
+      ContactKinematics k;
+      k.fz_N = f.data.mf.FNOMIN * (1.0 + 0.2 * std::sin(0.5 * t));
+      k.mu = f.data.mf.reference_mu;
+      k.vcx_mps = 3.0 * std::cos(0.6 * t);
+      k.vcy_mps = 1.5 * std::sin(1.7 * t);
+      k.spin_radps = k.vcx_mps * (1.0 + 0.1 * std::sin(2.3 * t)) / f.steady->effective_rolling_radius_m(k.fz_N);
+      f.model->advance(s, k, o, 1e-3, out);
+      if (std::abs(k.vcx_mps) < 0.01) continue;
+      SlipInputs in;
+      in.kappa = std::clamp(out.kappa_transient, -1.0, 10.0);
+      in.alpha_rad = out.alpha_transient_rad;
+      in.gamma_rad = out.gamma_effective_rad;
+      in.fz_N = k.fz_N;
+      in.mu = k.mu;
+      in.vcx_mps = k.vcx_mps;
+      const ForceMoment ref = f.steady->evaluate(in, o.steady);
+      const double tol = kRoundingTol * k.fz_N;
+      EXPECT_NEAR(out.force.fx_N, ref.fx_N, tol) << t;
+      EXPECT_NEAR(out.force.fy_N, ref.fy_N, tol) << t;
+      EXPECT_NEAR(out.force.mz_Nm, ref.mz_Nm, tol * f.data.mf.UNLOADED_RADIUS) << t;
+      ++compared;
+      if (std::abs(out.alpha_transient_rad) > peak_alpha) ++past_peak;
+    }
+    EXPECT_GT(compared, 5000);
+    EXPECT_GT(past_peak, 200);   // the post-peak map is exercised too
+    EXPECT_LT(past_peak, compared - 1000);
+  }
+}
+
 TEST(TransientTireWithMagicFormula, SteadyStateEqualsTheMagicFormula) {
   MfFixture f;
   const TransientOptions o = bare_options();

@@ -12,6 +12,7 @@
 #include "deckhand/tire_model/magic_formula.hpp"
 #include "deckhand/tire_model/mf_from_properties.hpp"
 #include "reference_tires.hpp"
+#include "slip_grid.hpp"
 #include "deckhand/numeric/constants.hpp"
 
 namespace deckhand::tire_model {
@@ -151,6 +152,51 @@ TEST(MagicFormula, PureSlipCurvesEqualEvaluateAtThatPoint) {
         }
       }
     }
+  }
+}
+
+// evaluate_with_hints() (the transient model passes tan(alpha) and the pure lateral curve there
+// from its inversion) is evaluate() to rounding at every grid point, each file, both load modes and
+// rolling directions; and the curve hint is the Fy0 of Mz' (4.E74): a wrong one moves Mz.
+TEST(MagicFormula, HintsOfTheCallerGiveTheUnhintedResultToRounding) {
+  constexpr double kRoundingTol = 1e-12;   // relative to Fz (and Fz R0): the routes differ in rounding only
+  std::vector<MagicFormulaCoefficients> tires = {tire_io::read_tir_magic_formula(fixture("52")),
+                                                 tire_io::read_tir_magic_formula(fixture("61")),
+                                                 tire_io::read_tir_magic_formula(fixture("62")),
+                                                 mf_coefficients_from_properties(thesis_tire())};
+  for (const auto& mf : tires) {
+    const auto m = make_magic_formula_model(data_from(mf));
+    int mz_moved = 0, mz_reads_curve = 0;
+    for (bool load_sensitivity : {true, false}) {
+      for (double vcx : {1.0, -1.0}) {
+        testing::for_each_slip_grid_point(mf.FNOMIN, [&](SteadyStateOptions o, SlipInputs in) {
+          o.load_sensitivity = load_sensitivity;
+          in.mu = 0.8;
+          in.vcx_mps = vcx;
+          SlipHints h;
+          h.tan_alpha = std::tan(in.alpha_rad);
+          h.pure_fy_N = m->pure_lateral_force_at_tangent_N(h.tan_alpha, in.fz_N, in.mu, vcx, o);
+          const ForceMoment plain = m->evaluate(in, o);
+          const ForceMoment hinted = m->evaluate_with_hints(in, o, h);
+          const double tol = kRoundingTol * in.fz_N;
+          EXPECT_NEAR(hinted.fx_N, plain.fx_N, tol);
+          EXPECT_NEAR(hinted.fy_N, plain.fy_N, tol);
+          EXPECT_NEAR(hinted.mz_Nm, plain.mz_Nm, tol * mf.UNLOADED_RADIUS);
+          // Fy0 at gamma = phi = 0 is its own curve only with camber or turn slip (else it is Fy0).
+          if (o.turn_slip || in.gamma_rad != 0.0) {
+            ++mz_reads_curve;
+            h.pure_fy_N += 0.1 * in.fz_N;
+            if (std::abs(m->evaluate_with_hints(in, o, h).mz_Nm - plain.mz_Nm) > 1e-6 * in.fz_N * mf.UNLOADED_RADIUS)
+              ++mz_moved;
+          }
+        });
+      }
+    }
+    // Wherever the trail is not zero (4.E73: it vanishes far past the trail peak) a wrong hint shows;
+    // MF 5.2 files (FITTYP 6, 21) take the trail on Fy instead (magic_formula.hpp): no Fy0 there.
+    const bool mf52 = mf.FITTYP == 6 || mf.FITTYP == 21;
+    if (mf52) EXPECT_EQ(mz_moved, 0);
+    else EXPECT_GT(mz_moved, mz_reads_curve / 2);
   }
 }
 

@@ -174,6 +174,9 @@ struct AxisState {
   double slip = 0.0;       // alpha' (rad) or kappa' for the steady model
   double rate = 0.0;       // dd/dt at d
   double sigma_m = 0.0;    // relaxation length d / S
+  // The pure-slip curve force at `tangent` when the inversion evaluated it there unblended (the
+  // final steady evaluation's hint, SlipHints::pure_fy_N); NaN if not.
+  double curve_force_N = SlipHints::kUnknown;
 };
 
 // Rate dd/dt at deflection d with slip tangent S (general form of the header's ODE).
@@ -244,14 +247,15 @@ class ContactPointTransientModel final : public TransientTireModel {
   }
 
   // Combined steady evaluation, blended across the rolling direction as curve_force.
-  ForceMoment steady_force(SlipInputs in, const SteadyStateOptions& opt) const {
+  // hints: what the deflection updates already know of the point (hints.pure_fy_N only when unblended).
+  ForceMoment steady_force(SlipInputs in, const SteadyStateOptions& opt, const SlipHints& hints) const {
     const double vcx = in.vcx_mps;
-    if (std::abs(vcx) >= kDirectionBlendSpeed_mps) return steady_.evaluate(in, opt);
+    if (std::abs(vcx) >= kDirectionBlendSpeed_mps) return steady_.evaluate_with_hints(in, opt, hints);
     const double r = smoothstep(0.5 * (vcx / kDirectionBlendSpeed_mps + 1.0));
     in.vcx_mps = kDirectionBlendSpeed_mps;
-    const ForceMoment fwd = steady_.evaluate(in, opt);
+    const ForceMoment fwd = steady_.evaluate_with_hints(in, opt, hints);
     in.vcx_mps = -kDirectionBlendSpeed_mps;
-    const ForceMoment bwd = steady_.evaluate(in, opt);
+    const ForceMoment bwd = steady_.evaluate_with_hints(in, opt, hints);
     return ForceMoment{r * fwd.fx_N + (1.0 - r) * bwd.fx_N, r * fwd.fy_N + (1.0 - r) * bwd.fy_N,
                        r * fwd.mz_Nm + (1.0 - r) * bwd.mz_Nm};
   }
@@ -324,12 +328,13 @@ class ContactPointTransientModel final : public TransientTireModel {
       return std::clamp(c.approx_a1 * z + c.approx_a2 * z * z, 0.0, c.peak_tangent);
     };
     double t = dtw > 0.0 ? approx_solve() : std::min(approx_inverse(c, cf * yn), c.peak_tangent);
-    double fa_prev = 0.0, f_prev = 0.0, t_eval = t;
+    double fa_prev = 0.0, f_prev = 0.0, t_eval = t, f_eval = 0.0;
     bool have_prev = false;
     int side = 0;  // Illinois: which end was kept last
     for (int it = 0; it < kMaxCurveEvaluations; ++it) {
       t_eval = t;
       const double force = sgn * curve_force(c, sgn * t, fz, mu, vcx, pure);
+      f_eval = force;
       const double g = force / cf + dtw * t - yn;
       if (std::abs(g) <= tol || it + 1 == kMaxCurveEvaluations) break;
       if (g < 0.0) {
@@ -367,6 +372,7 @@ class ContactPointTransientModel final : public TransientTireModel {
     r.d_m = sgn * (yn - dtw * t_eval);
     r.tangent = sgn * t_eval;
     r.slip = c.axis == Axis::kLateral ? std::atan(r.tangent) : r.tangent;
+    if (std::abs(vcx) >= kDirectionBlendSpeed_mps) r.curve_force_N = sgn * f_eval;
   }
 
   // Root beyond the peak (closed-form map, no curve evaluations): d in [d_pk, yn].
@@ -469,7 +475,8 @@ class ContactPointTransientModel final : public TransientTireModel {
 
     // Spin: turn slip for the steady model and the twist (elastic bore moment) at low speed.
     const double fade_speed = std::max(p_.low_speed_damping_fade_mps, kMinFadeSpeed_mps);
-    const double omega_z = kin.yaw_rate_radps - kin.spin_radps * std::sin(kin.gamma_rad);
+    const double omega_z =
+        kin.gamma_rad == 0.0 ? kin.yaw_rate_radps : kin.yaw_rate_radps - kin.spin_radps * std::sin(kin.gamma_rad);
     double phi = 0.0, twist_moment = 0.0;
     s1.twist_rad() = s0.twist_rad();
     rates.twist_rad() = 0.0;
@@ -500,7 +507,14 @@ class ContactPointTransientModel final : public TransientTireModel {
     in.fz_N = fz;
     in.mu = mu;
     in.vcx_mps = kin.vcx_mps;
-    ForceMoment f = steady_force(in, opt.steady);
+    // The slip tangent and the pure lateral curve there are known from the lateral update (not
+    // with ply steer: the steady model then sees another slip angle).
+    SlipHints hints;
+    if (!opt.ply_steer_conicity) {
+      hints.tan_alpha = ay.tangent;
+      hints.pure_fy_N = ay.curve_force_N;
+    }
+    ForceMoment f = steady_force(in, opt.steady, hints);
 
     if (opt.low_speed_damping) {
       const double speed = std::sqrt(kin.vcx_mps * kin.vcx_mps + kin.vcy_mps * kin.vcy_mps);

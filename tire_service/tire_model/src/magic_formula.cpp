@@ -181,8 +181,20 @@ class MagicFormulaModel final : public SteadyStateModel {
   }
 
   ForceMoment evaluate(const SlipInputs& in, const SteadyStateOptions& opt) const override {
+    return evaluate_with_hints(in, opt, SlipHints{});
+  }
+
+  ForceMoment evaluate_with_hints(const SlipInputs& in, const SteadyStateOptions& opt,
+                                  const SlipHints& hints) const override {
     const double fz = in.fz_N;
     if (!(fz > 0.0)) return {};
+    // The hints in the ISO-W frame at the load evaluate_iso works at (Fy_MF = -Fy; the pure curve
+    // is the same rolling backward, and scales with Fz / Fz0 without load sensitivity).
+    IsoHints h;
+    if (std::abs(in.alpha_rad) <= kPi / 2) {
+      h.tan_alpha = hints.tan_alpha;
+      h.fy0_gamma0 = opt.load_sensitivity ? -hints.pure_fy_N : -hints.pure_fy_N * (fz0_ / fz);
+    }
     // Rolling backward: the tire turned round (see magic_formula.hpp), evaluated rolling forward.
     const bool backward = in.vcx_mps < 0.0;
     SlipInputs s = in;
@@ -192,9 +204,9 @@ class MagicFormulaModel final : public SteadyStateModel {
     }
     ForceMoment r;
     if (opt.load_sensitivity) {
-      r = evaluate_iso(s, fz, opt.turn_slip);
+      r = evaluate_iso(s, fz, opt.turn_slip, h);
     } else {
-      r = evaluate_iso(s, fz0_, opt.turn_slip);
+      r = evaluate_iso(s, fz0_, opt.turn_slip, h);
       const double k = fz / fz0_;
       r.fx_N *= k;
       r.fy_N *= k;
@@ -335,7 +347,13 @@ class MagicFormulaModel final : public SteadyStateModel {
 
   // Full MF 6.1 at load fz rolling forward (in.vcx_mps >= 0; evaluate() turns a backward-rolling tire
   // round), result in the ISO-W frame. The book's sgn(Vcx) factors are therefore all +1.
-  ForceMoment evaluate_iso(const SlipInputs& in, double fz, bool turn_slip) const {
+  // SlipHints in the ISO-W frame at evaluate_iso's load (NaN: compute).
+  struct IsoHints {
+    double tan_alpha = SlipHints::kUnknown;
+    double fy0_gamma0 = SlipHints::kUnknown;   // Fy0 at gamma = 0, phi = 0 (4.E74's Fy0)
+  };
+
+  ForceMoment evaluate_iso(const SlipInputs& in, double fz, bool turn_slip, const IsoHints& hints) const {
     const double lmu = std::max(in.mu, 0.0) * inv_ref_mu_;
     const double lmuy = p_.LMUY * lmu;   // lambda*_muy = lambda'_muy (Amu = 1)
     const double dfz = (fz - fz0_) / fz0_;
@@ -345,10 +363,10 @@ class MagicFormulaModel final : public SteadyStateModel {
     const double gamma = in.gamma_rad;
     double alpha_s, cos_alpha, gamma_s;
     if (tangent_) {
-      const double tan_alpha = std::tan(alpha);
+      const double tan_alpha = std::isnan(hints.tan_alpha) ? std::tan(alpha) : hints.tan_alpha;
       alpha_s = tan_alpha;                           // 4.E3
       cos_alpha = cos_atan(tan_alpha);               // cos(alpha) >= 0 for |alpha| <= pi/2
-      gamma_s = std::sin(gamma);                     // 4.E4
+      gamma_s = gamma == 0.0 ? gamma : std::sin(gamma);   // 4.E4 (sin(+-0) = +-0 without the call)
     } else {                                         // MfSlipArguments::angle
       alpha_s = alpha;
       cos_alpha = std::cos(alpha);
@@ -422,8 +440,10 @@ class MagicFormulaModel final : public SteadyStateModel {
 
     // Fy0 at gamma = 0, phi = 0 (for Mz', 4.E32 / 4.E74).
     const bool same_as_gamma0 = !turn_slip && gamma == 0.0;
-    const Curve cy0 = same_as_gamma0 ? cy : lateral_curve_gamma0(fz, dfz, lmu, kya0);
-    const double fy0_g0 = same_as_gamma0 ? fy0 : cy0.value(alpha_s);
+    // (MF 5.2 takes the trail on Fy instead: not needed.)
+    const double fy0_g0 = mf52_ || same_as_gamma0         ? fy0
+                          : !std::isnan(hints.fy0_gamma0) ? hints.fy0_gamma0
+                                                          : lateral_curve_gamma0(fz, dfz, lmu, kya0).value(alpha_s);
 
     // ---- combined slip Fx (4.E50-4.E57) ----
     double gxa = 1.0;

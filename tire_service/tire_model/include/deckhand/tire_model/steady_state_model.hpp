@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <string_view>
 
 #include "deckhand/tire_model/tire_types.hpp"
@@ -18,6 +19,17 @@ struct SteadyStateOptions {
   bool turn_slip = false;         // off: phi is ignored (treated as 0)
 };
 
+// What a caller may already know of an operating point (a transient model after its curve
+// inversion), so that evaluate_with_hints() need not compute it again. NaN: not known. Each value
+// must be what the model itself would compute at that SlipInputs/options, to rounding.
+struct SlipHints {
+  static constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
+  double tan_alpha = kUnknown;   // tan(in.alpha_rad)
+  // pure_lateral_force_at_tangent_N(tan(in.alpha_rad), in.fz_N, in.mu, in.vcx_mps, opt): the pure
+  // lateral curve at this slip angle (kappa, camber and turn slip zero).
+  double pure_fy_N = kUnknown;
+};
+
 class SteadyStateModel {
  public:
   virtual ~SteadyStateModel() = default;
@@ -28,6 +40,14 @@ class SteadyStateModel {
   // Combined-slip force and moment at the operating point. Must be finite for any
   // finite input with fz_N >= 0, mu >= 0, |alpha| <= pi/2, kappa >= -1.
   virtual ForceMoment evaluate(const SlipInputs& in, const SteadyStateOptions& opt) const = 0;
+
+  // evaluate() given what the caller already knows of the point (SlipHints); equals evaluate() to
+  // rounding. The default ignores the hints; the Magic Formula uses both (no tan(alpha), and the
+  // gamma = 0 pure curve of its aligning moment, 4.E74, is the hint).
+  virtual ForceMoment evaluate_with_hints(const SlipInputs& in, const SteadyStateOptions& opt,
+                                          const SlipHints& /*hints*/) const {
+    return evaluate(in, opt);
+  }
 
   // Stiffnesses and peaks of the pure-slip curves at (fz, mu), camber and turn slip zero.
   // Transient models call it once per step: a model should make it cheap (closed forms).
