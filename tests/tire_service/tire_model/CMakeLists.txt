@@ -10,6 +10,7 @@ deckhand_add_test(tire_model_tests
     brush_test.cpp
     contact_point_transient_test.cpp
     elasto_plastic_test.cpp
+    incremental_tangent_test.cpp
     wheel_step_test.cpp
   DEPS deckhand::tire_model deckhand::tire_io
   LABELS tire

@@ -11,6 +11,7 @@
 #include "deckhand/numeric/constants.hpp"
 #include "deckhand/numeric/smooth.hpp"
 #include "deckhand/tire_model/detail/elasto_plastic.hpp"
+#include "deckhand/tire_model/detail/incremental_tangent.hpp"
 
 namespace deckhand::tire_model {
 namespace {
@@ -287,7 +288,7 @@ class ContactPointTransientModel final : public TransientTireModel {
     } else {
       const double g_peak = c.d_peak_m - yn + dtw * capped(c.peak_tangent);
       if (g_peak <= 0.0) {
-        solve_post_peak(c, yn, an, dtw, dt, sgn, r);
+        solve_post_peak(c, yn, an, dtw, dt, sgn, sgn * d_n, r);
       } else {
         solve_ascending(c, yn, dtw, sgn, fz, mu, vcx, pure, r);
       }
@@ -375,20 +376,22 @@ class ContactPointTransientModel final : public TransientTireModel {
     if (std::abs(vcx) >= kDirectionBlendSpeed_mps) r.curve_force_N = sgn * f_eval;
   }
 
-  // Root beyond the peak (closed-form map, no curve evaluations): d in [d_pk, yn].
-  void solve_post_peak(const AxisCurve& c, double yn, double an, double dtw, double dt, double sgn,
+  // Root beyond the peak (closed-form map, no curve evaluations): d in [d_pk, yn]. dn_prev: the
+  // deflection before the step, on this side's axis (sgn d_n).
+  void solve_post_peak(const AxisCurve& c, double yn, double an, double dtw, double dt, double sgn, double dn_prev,
                        AxisState& r) const {
     const double theta_pk = theta_peak(c);
     double d = yn;
     // The tangent at the last iterate: the solve usually returns it, and then its tan is reused.
     double x_last = -1.0, tan_last = 0.0;
+    detail::IncrementalTangent tangent;   // Newton steps after the first: no std::tan
     if (dt > 0.0) {
       const elasto_plastic::Element ep = element(c);
       const double h = elasto_plastic::step_switch(ep, an);   // sgn(d) = sgn(y) here
       auto g = [&](double x, double& dg) {
         double dth = 0.0;
         const double th = post_peak_theta(c, theta_pk, x, dth);
-        const double t = std::tan(th);
+        const double t = tangent.at(th);
         x_last = x;
         tan_last = t;
         double rel = dtw * t, drel = dtw * (1.0 + t * t) * dth;
@@ -401,12 +404,15 @@ class ContactPointTransientModel final : public TransientTireModel {
         elasto_plastic::add_step_residual(ep, x, dt, dt * an * h, gx, dg);
         return gx;
       };
-      d = solve_bracketed(g, c.d_peak_m, yn, std::min(yn, c.d_top_m), c.d_top_m);
+      // Newton from the previous deflection when it is past the peak on this side (the new one is
+      // dt times its rate away: about one Newton step fewer than from the explicit predictor yn).
+      const double x0 = dn_prev > c.d_peak_m ? std::min({dn_prev, yn, c.d_top_m}) : std::min(yn, c.d_top_m);
+      d = solve_bracketed(g, c.d_peak_m, yn, x0, c.d_top_m);
     }
     double dth = 0.0;
     const double th = post_peak_theta(c, theta_pk, d, dth);
     r.d_m = sgn * d;
-    r.tangent = sgn * (d == x_last ? tan_last : std::tan(th));
+    r.tangent = sgn * (d == x_last ? tan_last : tangent.at(th));
     r.slip = c.axis == Axis::kLateral ? sgn * th : r.tangent;
   }
 
