@@ -768,5 +768,69 @@ TEST(TransientTire, LoadCharacteristicsCacheGivesExactlyTheUncachedStep) {
   EXPECT_TRUE(tires_differ);   // else the second tire could not catch a stale entry
 }
 
+// The Magic Formula as a model without the Magic Formula form of its pure-slip curves: every call
+// forwarded except pure_slip_curves_mf (the default: none), so the transient model calls the pure
+// curves instead of evaluating them inline.
+class WithoutMfCurves final : public SteadyStateModel {
+ public:
+  explicit WithoutMfCurves(const SteadyStateModel& m) : m_(m) {}
+  std::string_view name() const override { return m_.name(); }
+  ForceMoment evaluate(const SlipInputs& in, const SteadyStateOptions& o) const override { return m_.evaluate(in, o); }
+  ForceMoment evaluate_with_hints(const SlipInputs& in, const SteadyStateOptions& o, const SlipHints& h) const override {
+    return m_.evaluate_with_hints(in, o, h);
+  }
+  SlipCharacteristics characteristics(double fz, double mu, const SteadyStateOptions& o) const override {
+    return m_.characteristics(fz, mu, o);
+  }
+  double pure_lateral_force_at_tangent_N(double t, double fz, double mu, double v, const SteadyStateOptions& o) const override {
+    return m_.pure_lateral_force_at_tangent_N(t, fz, mu, v, o);
+  }
+  double pure_longitudinal_force_N(double k, double fz, double mu, double v, const SteadyStateOptions& o) const override {
+    return m_.pure_longitudinal_force_N(k, fz, mu, v, o);
+  }
+  double effective_rolling_radius_m(double fz) const override { return m_.effective_rolling_radius_m(fz); }
+  double nominal_load_N() const override { return m_.nominal_load_N(); }
+
+ private:
+  const SteadyStateModel& m_;
+};
+
+// The inline evaluation of the Magic Formula's pure-slip curves in the inversion is an optimisation
+// only: steps through a manoeuvre (ascending branch and past the peak, both rolling directions and
+// the blend between them, changing and held loads, turn slip) are bit for bit the steps that call
+// the model's pure-slip curves.
+TEST(TransientTireWithMagicFormula, InlineMfCurvesGiveExactlyTheModelsPureSlipSteps) {
+  MfFixture f;
+  mf::MfPureSlipCurves curves;
+  ASSERT_TRUE(f.steady->pure_slip_curves_mf(f.data.mf.FNOMIN, 0.9, SteadyStateOptions{}, curves));
+  const WithoutMfCurves plain_steady(*f.steady);
+  const auto plain_model = make_contact_point_transient_model(plain_steady, f.data);
+  TransientOptions o = bare_options();
+  o.steady.turn_slip = true;
+  o.low_speed_damping = true;
+  LoadCharacteristicsCache cache, plain_cache;
+  TransientState s, s_plain;
+  for (int i = 0; i < 3000; ++i) {
+    const double t = 1e-3 * i;
+    ContactKinematics k;
+    k.fz_N = f.data.mf.FNOMIN * (i % 400 < 200 ? 1.0 : 1.0 + 0.2 * std::sin(0.5 * t));
+    k.mu = f.data.mf.reference_mu;
+    k.vcx_mps = 2.0 * std::cos(0.9 * t);
+    k.vcy_mps = 1.2 * std::sin(1.7 * t);
+    k.spin_radps = k.vcx_mps * (1.0 + 0.1 * std::sin(2.3 * t)) / f.steady->effective_rolling_radius_m(k.fz_N);
+    k.yaw_rate_radps = 0.3 * std::sin(0.7 * t);
+    TransientOutput out, out_plain;
+    f.model->advance(s, k, o, 1e-3, out, cache);
+    plain_model->advance(s_plain, k, o, 1e-3, out_plain, plain_cache);
+    ASSERT_EQ(out.force.fx_N, out_plain.force.fx_N) << t;
+    ASSERT_EQ(out.force.fy_N, out_plain.force.fy_N) << t;
+    ASSERT_EQ(out.force.mz_Nm, out_plain.force.mz_Nm) << t;
+    ASSERT_EQ(s.x, s_plain.x) << t;
+  }
+  EXPECT_TRUE(cache.has_mf_curves);
+  EXPECT_FALSE(plain_cache.has_mf_curves);
+}
+
 }  // namespace
 }  // namespace deckhand::tire_model
+

@@ -155,6 +155,47 @@ TEST(MagicFormula, PureSlipCurvesEqualEvaluateAtThatPoint) {
   }
 }
 
+// The pure-slip curves in Magic Formula form (what the transient model evaluates inline in its
+// inversion) are the model's pure-slip forces bit for bit, in both slip-argument modes, both load
+// modes and rolling directions; the characteristics that come with them are characteristics().
+TEST(MagicFormula, PureSlipCurvesInMfFormAreThePureSlipForcesBitForBit) {
+  std::vector<MagicFormulaCoefficients> tires = {tire_io::read_tir_magic_formula(fixture("52")),
+                                                 tire_io::read_tir_magic_formula(fixture("61")),
+                                                 mf_coefficients_from_properties(thesis_tire())};
+  for (const auto& mf : tires) {
+    for (MfSlipArguments args : {MfSlipArguments::tangent, MfSlipArguments::angle}) {
+      const auto m = make_magic_formula_model(data_from(mf), args);
+      for (bool load_sensitivity : {true, false}) {
+        SteadyStateOptions o;
+        o.load_sensitivity = load_sensitivity;
+        for (double load : {0.4, 1.0, 1.7}) {
+          for (double mu : {0.5, mf.reference_mu}) {
+            const double fz = load * mf.FNOMIN;
+            SlipCharacteristics ch;
+            mf::MfPureSlipCurves c;
+            ASSERT_TRUE(m->characteristics_and_mf_curves(fz, mu, o, ch, c));
+            const SlipCharacteristics ref = m->characteristics(fz, mu, o);
+            EXPECT_EQ(ch.cornering_stiffness_N_per_rad, ref.cornering_stiffness_N_per_rad);
+            EXPECT_EQ(ch.camber_stiffness_N_per_rad, ref.camber_stiffness_N_per_rad);
+            EXPECT_EQ(ch.peak_fy_N, ref.peak_fy_N);
+            EXPECT_EQ(ch.peak_tan_alpha, ref.peak_tan_alpha);
+            EXPECT_EQ(ch.peak_kappa, ref.peak_kappa);
+            for (double vcx : {1.0, -1.0}) {
+              for (double s : {-1.2, -0.3, -0.05, 0.0, 0.02, 0.1, 0.4, 1.5}) {
+                EXPECT_EQ(c.lateral_force(std::tan(s)), m->pure_lateral_force_at_tangent_N(std::tan(s), fz, mu, vcx, o));
+                const double kappa = std::max(s, -1.0);
+                EXPECT_EQ(c.longitudinal_force(kappa, vcx), m->pure_longitudinal_force_N(kappa, fz, mu, vcx, o));
+              }
+            }
+          }
+        }
+      }
+      mf::MfPureSlipCurves c;
+      EXPECT_FALSE(m->pure_slip_curves_mf(0.0, 0.9, SteadyStateOptions{}, c));   // unloaded: no curves
+    }
+  }
+}
+
 // evaluate_with_hints() (the transient model passes tan(alpha) and the pure lateral curve there
 // from its inversion) is evaluate() to rounding at every grid point, each file, both load modes and
 // rolling directions; and the curve hint is the Fy0 of Mz' (4.E74): a wrong one moves Mz.

@@ -99,6 +99,9 @@ struct AxisCurve {
   double sigma0_m = 0.0;          // K / C: relaxation length at zero slip
   bool loaded = false;
   bool nonlinear = true;
+  // The steady model's pure-slip curves in Magic Formula form, if it has them (evaluated inline by
+  // curve_force, bit for bit its pure_*_force_N); nullptr: call the model.
+  const mf::MfPureSlipCurves* mf_curves = nullptr;
 };
 
 double capped(double tangent) { return std::clamp(tangent, -kTangentCap, kTangentCap); }
@@ -239,6 +242,9 @@ class ContactPointTransientModel final : public TransientTireModel {
   double curve_force(const AxisCurve& c, double s, double fz, double mu, double vcx,
                      const SteadyStateOptions& pure) const {
     auto one = [&](double v) {
+      if (c.mf_curves != nullptr) {
+        return c.axis == Axis::kLateral ? c.mf_curves->lateral_force(s) : c.mf_curves->longitudinal_force(s, v);
+      }
       return c.axis == Axis::kLateral ? steady_.pure_lateral_force_at_tangent_N(s, fz, mu, v, pure)
                                       : steady_.pure_longitudinal_force_N(s, fz, mu, v, pure);
     };
@@ -422,7 +428,7 @@ class ContactPointTransientModel final : public TransientTireModel {
                                              LoadCharacteristicsCache& cache) const {
     if (cache.model != &steady_ || cache.fz_N != fz || cache.mu != mu ||
         cache.load_sensitivity != pure.load_sensitivity) {
-      cache.ch = steady_.characteristics(fz, mu, pure);
+      cache.has_mf_curves = steady_.characteristics_and_mf_curves(fz, mu, pure, cache.ch, cache.mf_curves);
       cache.model = &steady_;
       cache.fz_N = fz;
       cache.mu = mu;
@@ -448,13 +454,15 @@ class ContactPointTransientModel final : public TransientTireModel {
     pure.turn_slip = false;
     SlipCharacteristics ch;
     if (loaded) ch = characteristics(fz, mu, pure, cache);
-    const AxisCurve lat = make_axis(Axis::kLateral, p_.lateral.carcass_stiffness_N_per_m,
-                                    ch.cornering_stiffness_N_per_rad, ch.peak_fy_N, ch.peak_alpha_rad,
-                                    ch.peak_tan_alpha, loaded,
-                                    opt.nonlinear_relaxation);
-    const AxisCurve lon = make_axis(Axis::kLongitudinal, p_.longitudinal.carcass_stiffness_N_per_m,
-                                    ch.slip_stiffness_N, ch.peak_fx_N, ch.peak_kappa, 0.0, loaded,
-                                    opt.nonlinear_relaxation);
+    const mf::MfPureSlipCurves* mf_curves = loaded && cache.has_mf_curves ? &cache.mf_curves : nullptr;
+    AxisCurve lat = make_axis(Axis::kLateral, p_.lateral.carcass_stiffness_N_per_m,
+                              ch.cornering_stiffness_N_per_rad, ch.peak_fy_N, ch.peak_alpha_rad,
+                              ch.peak_tan_alpha, loaded, opt.nonlinear_relaxation);
+    AxisCurve lon = make_axis(Axis::kLongitudinal, p_.longitudinal.carcass_stiffness_N_per_m,
+                              ch.slip_stiffness_N, ch.peak_fx_N, ch.peak_kappa, 0.0, loaded,
+                              opt.nonlinear_relaxation);
+    lat.mf_curves = mf_curves;
+    lon.mf_curves = mf_curves;
 
     const AxisState ax = solve_axis(lon, s0.u_m(), -vsx, w, dt, fz, mu, kin.vcx_mps, pure);
     const AxisState ay = solve_axis(lat, s0.v_m(), -vsy, w, dt, fz, mu, kin.vcx_mps, pure);

@@ -1,6 +1,7 @@
 // Magic Formula 6.1 (see magic_formula.hpp for the equations' sources and sign mapping).
 // Internally everything is computed in the .tir (ISO-W) frame; evaluate() maps the result.
 #include "deckhand/tire_model/magic_formula.hpp"
+#include "deckhand/tire_model/magic_formula_curve.hpp"
 #include "deckhand/numeric/constants.hpp"
 
 #include <algorithm>
@@ -20,48 +21,18 @@ constexpr double kMinRadiusFraction = 0.5;   // effective rolling radius kept >=
 constexpr int kPeakNewtonIterations = 60;
 constexpr double kPeakNewtonStepTolerance = 1e-8;   // relative Newton step at which the peak solve stops
 
+using mf::cos_atan;
+using mf::Curve;
+using mf::mf_cos;
+using mf::mf_sin;
+using mf::mf_u;
+
 inline double sgn_pos(double x) { return x >= 0.0 ? 1.0 : -1.0; }
-inline double cos_atan(double x) { return 1.0 / std::sqrt(1.0 + x * x); }
 inline double sq(double x) { return x * x; }
 // cos(atan(coefficient * x)), 1 without work when the coefficient is 0 (neutral).
 inline double cos_atan_scaled(double coefficient, double x) {
   return coefficient == 0.0 ? 1.0 : cos_atan(coefficient * x);
 }
-
-// u = B x - E (B x - atan(B x)), the Magic Formula's inner argument (E = 0 skips an atan).
-inline double mf_u(double bx, double E) { return E == 0.0 ? bx : bx - E * (bx - std::atan(bx)); }
-// Magic Formula curve D sin(C atan(u)); C = 1 uses sin(atan(u)) = u / sqrt(1 + u^2).
-inline double mf_sin(double B, double C, double D, double E, double x) {
-  const double u = mf_u(B * x, E);
-  return C == 1.0 ? D * u * cos_atan(u) : D * std::sin(C * std::atan(u));
-}
-// Weighting curve cos(C atan(u)); C = 1 uses cos(atan(u)) = 1 / sqrt(1 + u^2).
-inline double mf_cos(double B, double C, double E, double x) {
-  const double u = mf_u(B * x, E);
-  return C == 1.0 ? cos_atan(u) : std::cos(C * std::atan(u));
-}
-// d/dx of mf_sin.
-inline double mf_sin_slope(double B, double C, double D, double E, double x) {
-  const double bx = B * x;
-  const double u = mf_u(bx, E);
-  const double du = B * (1.0 - E + E / (1.0 + bx * bx));
-  return D * std::cos(C * std::atan(u)) * C / (1.0 + u * u) * du;
-}
-
-// One branch of a Magic Formula curve: y = D sin(C atan(B x - E (..))) + SV, x = slip + SH.
-struct Curve {
-  double B = 0, C = 0, D = 0, E_pos = 0, E_neg = 0, SH = 0, SV = 0;
-  double E(double x) const { return x >= 0.0 ? E_pos : E_neg; }
-  double value(double slip) const {
-    const double x = slip + SH;
-    return mf_sin(B, C, D, E(x), x) + SV;
-  }
-  double slope(double slip) const {
-    const double x = slip + SH;
-    if (x == 0.0) return B * C * D;   // u = 0: cos(C atan 0) = 1, du/dx = B (no atan, no cos)
-    return mf_sin_slope(B, C, D, E(x), x);
-  }
-};
 
 // Root z > 0 of g(z) = z (1 - E) + E atan(z) - u* (u* = tan(pi / (2 C))): the B x of a curve's
 // extreme. Not for E >= 1 with u* >= pi/2 (no extreme).
@@ -222,35 +193,46 @@ class MagicFormulaModel final : public SteadyStateModel {
   // Pure-slip curves: at kappa = 0 (alpha = 0) the combined-slip weights are exactly 1 and
   // SVyk = 0, and with gamma = phi = 0 the lateral curve is lateral_curve_gamma0: one curve value.
   // Rolling backward (the turned tire): Fy(alpha) as forward, Fx(kappa) = -Fx_forward(-kappa).
+  // The curves and their frame mapping: mf::MfPureSlipCurves (our Fy = -Fy_MF; 4.E3 for Vcx > 0).
   double pure_lateral_force_at_tangent_N(double tan_alpha, double fz_N, double mu, double /*vcx_mps*/,
                                          const SteadyStateOptions& opt) const override {
     if (!(fz_N > 0.0)) return 0.0;
-    const double fz = opt.load_sensitivity ? fz_N : fz0_;
-    const double scale = opt.load_sensitivity ? 1.0 : fz_N / fz0_;
-    const double dfz = (fz - fz0_) / fz0_;
-    const Curve cy = lateral_curve_gamma0(fz, dfz, std::max(mu, 0.0) * inv_ref_mu_, kya_gamma0(fz));
-    const double alpha_s = tangent_ ? tan_alpha : std::atan(tan_alpha);   // 4.E3, Vcx > 0
-    return -cy.value(alpha_s) * scale;   // our Fy = -Fy_MF
+    mf::MfPureSlipCurves c;
+    pure_curves(fz_N, mu, opt, true, false, c);
+    return c.lateral_force(tan_alpha);
   }
   double pure_longitudinal_force_N(double kappa, double fz_N, double mu, double vcx_mps,
                                    const SteadyStateOptions& opt) const override {
     if (!(fz_N > 0.0)) return 0.0;
-    const double fz = opt.load_sensitivity ? fz_N : fz0_;
-    const double scale = opt.load_sensitivity ? 1.0 : fz_N / fz0_;
-    const double dfz = (fz - fz0_) / fz0_;
-    const double d = vcx_mps < 0.0 ? -1.0 : 1.0;
-    return d * longitudinal_curve(fz, dfz, std::max(mu, 0.0) * inv_ref_mu_, 0.0, 1.0).value(d * kappa) * scale;
+    mf::MfPureSlipCurves c;
+    pure_curves(fz_N, mu, opt, false, true, c);
+    return c.longitudinal_force(kappa, vcx_mps);
+  }
+  bool pure_slip_curves_mf(double fz_N, double mu, const SteadyStateOptions& opt,
+                           mf::MfPureSlipCurves& out) const override {
+    if (!(fz_N > 0.0)) return false;
+    pure_curves(fz_N, mu, opt, true, true, out);
+    return true;
   }
 
   SlipCharacteristics characteristics(double fz_N, double mu, const SteadyStateOptions& opt) const override {
     SlipCharacteristics ch;
-    if (!(fz_N > 0.0)) return ch;
+    mf::MfPureSlipCurves c;
+    characteristics_and_mf_curves(fz_N, mu, opt, ch, c);
+    return ch;
+  }
+
+  bool characteristics_and_mf_curves(double fz_N, double mu, const SteadyStateOptions& opt, SlipCharacteristics& ch,
+                                     mf::MfPureSlipCurves& curves) const override {
+    ch = SlipCharacteristics{};
+    if (!(fz_N > 0.0)) return false;
+    pure_curves(fz_N, mu, opt, true, true, curves);
     const double fz = opt.load_sensitivity ? fz_N : fz0_;
-    const double scale = opt.load_sensitivity ? 1.0 : fz_N / fz0_;
+    const double scale = curves.scale;
     const double lmu = std::max(mu, 0.0) * inv_ref_mu_;
     const double dfz = (fz - fz0_) / fz0_;
-    const Curve cy = lateral_curve_gamma0(fz, dfz, lmu, kya_gamma0(fz));
-    const Curve cx = longitudinal_curve(fz, dfz, lmu, 0.0, 1.0);
+    const Curve& cy = curves.lateral;
+    const Curve& cx = curves.longitudinal;
     // Closed form: d/dalpha at alpha = 0 (d tan(alpha)/d alpha = 1); our Fy = -Fy_MF.
     const double cy_slope0 = cy.slope(0.0);
     ch.cornering_stiffness_N_per_rad = -cy_slope0 * scale;
@@ -274,10 +256,22 @@ class MagicFormulaModel final : public SteadyStateModel {
       ch.peak_fx_N = std::abs(cx.value(1.0)) * scale;
       ch.peak_kappa = 1.0;
     }
-    return ch;
+    return true;
   }
 
  private:
+  // The pure-slip curves at (fz_N > 0, mu): the lateral and/or the longitudinal one.
+  void pure_curves(double fz_N, double mu, const SteadyStateOptions& opt, bool lateral, bool longitudinal,
+                   mf::MfPureSlipCurves& c) const {
+    const double fz = opt.load_sensitivity ? fz_N : fz0_;
+    c.scale = opt.load_sensitivity ? 1.0 : fz_N / fz0_;
+    c.lateral_takes_angle = !tangent_;
+    const double dfz = (fz - fz0_) / fz0_;
+    const double lmu = std::max(mu, 0.0) * inv_ref_mu_;
+    if (lateral) c.lateral = lateral_curve_gamma0(fz, dfz, lmu, kya_gamma0(fz));
+    if (longitudinal) c.longitudinal = longitudinal_curve(fz, dfz, lmu, 0.0, 1.0);
+  }
+
   // Pure longitudinal curve (4.E9-4.E18) at camber gamma* and turn-slip factor zeta1.
   Curve longitudinal_curve(double fz, double dfz, double lmu, double gamma_s, double zeta1) const {
     Curve c;

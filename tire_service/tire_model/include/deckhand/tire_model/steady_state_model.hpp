@@ -8,6 +8,7 @@
 #include <limits>
 #include <string_view>
 
+#include "deckhand/tire_model/magic_formula_curve.hpp"
 #include "deckhand/tire_model/tire_types.hpp"
 
 namespace deckhand::tire_model {
@@ -82,6 +83,23 @@ class SteadyStateModel {
     SteadyStateOptions o = opt;
     o.turn_slip = false;
     return evaluate(in, o).fx_N;
+  }
+
+  // The two pure-slip curves above at (fz_N, mu) in Magic Formula form (magic_formula_curve.hpp),
+  // when the model's are Magic Formula curves: then a transient model may evaluate them inline in
+  // its inversion (same values bit for bit, no virtual call, no per-call set-up). false: not
+  // available (the default; also at fz_N <= 0).
+  virtual bool pure_slip_curves_mf(double /*fz_N*/, double /*mu*/, const SteadyStateOptions& /*opt*/,
+                                   mf::MfPureSlipCurves& /*out*/) const {
+    return false;
+  }
+
+  // characteristics() and pure_slip_curves_mf() in one call (a model shares their set-up);
+  // returns what pure_slip_curves_mf() returns.
+  virtual bool characteristics_and_mf_curves(double fz_N, double mu, const SteadyStateOptions& opt,
+                                             SlipCharacteristics& ch, mf::MfPureSlipCurves& curves) const {
+    ch = characteristics(fz_N, mu, opt);
+    return pure_slip_curves_mf(fz_N, mu, opt, curves);
   }
 
   // Effective rolling radius at load fz (m).

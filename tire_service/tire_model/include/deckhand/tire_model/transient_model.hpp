@@ -61,6 +61,8 @@ struct LoadCharacteristicsCache {
   double mu = 0.0;
   bool load_sensitivity = true;     // key: the steady option that changes the curves
   SlipCharacteristics ch;           // steady_state().characteristics(fz_N, mu, pure-slip options)
+  bool has_mf_curves = false;       // steady_state().characteristics_and_mf_curves(..., ch, mf_curves)
+  mf::MfPureSlipCurves mf_curves;
 };
 
 class TransientTireModel {
