@@ -4,7 +4,8 @@
 //   build/bench/tire_bench --benchmark_min_time=0.5
 // Instruction counts (perf stat has no hardware counters on this VM): valgrind --tool=callgrind
 //   --toggle-collect='*ContactPointTransientModel::advance*' build/bench/tire_bench
-//   --benchmark_filter='WheelStep/mf_turn_slip_transient/iterations' (4096 steps: divide by the calls of advance)
+//   --benchmark_filter='WheelStep/mf_turn_slip_transient_held_load/iterations' (4096 steps: divide by 4096;
+//   also mf_transient/ and mf_turn_slip_transient/ .../iterations)
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -89,6 +90,7 @@ BENCHMARK_CAPTURE(BM_WheelStep, mf_transient, false, false);
 BENCHMARK_CAPTURE(BM_WheelStep, mf_turn_slip_transient, true, false);
 BENCHMARK_CAPTURE(BM_WheelStep, mf_turn_slip_transient_held_load, true, true);
 // One pass over the manoeuvre (fixed work, for instruction counts: callgrind of .../iterations:4096).
+BENCHMARK_CAPTURE(BM_WheelStep, mf_transient, false, false)->Iterations(4096);
 BENCHMARK_CAPTURE(BM_WheelStep, mf_turn_slip_transient, true, false)->Iterations(4096);
 BENCHMARK_CAPTURE(BM_WheelStep, mf_turn_slip_transient_held_load, true, true)->Iterations(4096);
 

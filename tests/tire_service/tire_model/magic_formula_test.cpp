@@ -198,7 +198,8 @@ TEST(MagicFormula, PureSlipCurvesInMfFormAreThePureSlipForcesBitForBit) {
 
 // evaluate_with_hints() (the transient model passes tan(alpha) and the pure lateral curve there
 // from its inversion) is evaluate() to rounding at every grid point, each file, both load modes and
-// rolling directions; and the curve hint is the Fy0 of Mz' (4.E74): a wrong one moves Mz.
+// rolling directions; and the curve hint is used: the Fy0 of Mz' (4.E74), and Fy0 itself without
+// camber and turn slip (a wrong hint moves Mz, or Fy).
 TEST(MagicFormula, HintsOfTheCallerGiveTheUnhintedResultToRounding) {
   constexpr double kRoundingTol = 1e-12;   // relative to Fz (and Fz R0): the routes differ in rounding only
   std::vector<MagicFormulaCoefficients> tires = {tire_io::read_tir_magic_formula(fixture("52")),
@@ -207,7 +208,7 @@ TEST(MagicFormula, HintsOfTheCallerGiveTheUnhintedResultToRounding) {
                                                  mf_coefficients_from_properties(thesis_tire())};
   for (const auto& mf : tires) {
     const auto m = make_magic_formula_model(data_from(mf));
-    int mz_moved = 0, mz_reads_curve = 0;
+    int mz_moved = 0, mz_reads_curve = 0, fy_moved = 0, fy_reads_curve = 0;
     for (bool load_sensitivity : {true, false}) {
       for (double vcx : {1.0, -1.0}) {
         testing::for_each_slip_grid_point(mf.FNOMIN, [&](SteadyStateOptions o, SlipInputs in) {
@@ -223,12 +224,16 @@ TEST(MagicFormula, HintsOfTheCallerGiveTheUnhintedResultToRounding) {
           EXPECT_NEAR(hinted.fx_N, plain.fx_N, tol);
           EXPECT_NEAR(hinted.fy_N, plain.fy_N, tol);
           EXPECT_NEAR(hinted.mz_Nm, plain.mz_Nm, tol * mf.UNLOADED_RADIUS);
-          // Fy0 at gamma = phi = 0 is its own curve only with camber or turn slip (else it is Fy0).
-          if (o.turn_slip || in.gamma_rad != 0.0) {
+          // Without camber and turn slip the hint is Fy0 itself (Fy moves with it); else it is the
+          // gamma = phi = 0 curve of Mz' alone.
+          h.pure_fy_N += 0.1 * in.fz_N;
+          const ForceMoment wrong = m->evaluate_with_hints(in, o, h);
+          if (!o.turn_slip && in.gamma_rad == 0.0) {
+            ++fy_reads_curve;
+            if (std::abs(wrong.fy_N - plain.fy_N) > 1e-3 * in.fz_N) ++fy_moved;
+          } else {
             ++mz_reads_curve;
-            h.pure_fy_N += 0.1 * in.fz_N;
-            if (std::abs(m->evaluate_with_hints(in, o, h).mz_Nm - plain.mz_Nm) > 1e-6 * in.fz_N * mf.UNLOADED_RADIUS)
-              ++mz_moved;
+            if (std::abs(wrong.mz_Nm - plain.mz_Nm) > 1e-6 * in.fz_N * mf.UNLOADED_RADIUS) ++mz_moved;
           }
         });
       }
@@ -238,6 +243,7 @@ TEST(MagicFormula, HintsOfTheCallerGiveTheUnhintedResultToRounding) {
     const bool mf52 = mf.FITTYP == 6 || mf.FITTYP == 21;
     if (mf52) EXPECT_EQ(mz_moved, 0);
     else EXPECT_GT(mz_moved, mz_reads_curve / 2);
+    EXPECT_GT(fy_moved, fy_reads_curve / 2);   // gxk (4.E62) weakens it at large kappa only
   }
 }
 

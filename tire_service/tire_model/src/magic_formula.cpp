@@ -430,14 +430,15 @@ class MagicFormulaModel final : public SteadyStateModel {
     const double e0y = (p_.PEY1 + p_.PEY2 * dfz) * p_.LEY;
     cy.E_pos = std::min(e0y * (1.0 + p_.PEY5 * gamma_s2 - (p_.PEY3 + p_.PEY4 * gamma_s)), 1.0);   // 4.E24
     cy.E_neg = std::min(e0y * (1.0 + p_.PEY5 * gamma_s2 + (p_.PEY3 + p_.PEY4 * gamma_s)), 1.0);
-    const double fy0 = cy.value(alpha_s);
-
-    // Fy0 at gamma = 0, phi = 0 (for Mz', 4.E32 / 4.E74).
+    // Without camber and turn slip this is the gamma = 0 pure curve: the hint, when given.
     const bool same_as_gamma0 = !turn_slip && gamma == 0.0;
-    // (MF 5.2 takes the trail on Fy instead: not needed.)
-    const double fy0_g0 = mf52_ || same_as_gamma0         ? fy0
-                          : !std::isnan(hints.fy0_gamma0) ? hints.fy0_gamma0
-                                                          : lateral_curve_gamma0(fz, dfz, lmu, kya0).value(alpha_s);
+    const bool hinted = !std::isnan(hints.fy0_gamma0);
+    const double fy0 = same_as_gamma0 && hinted ? hints.fy0_gamma0 : cy.value(alpha_s);
+
+    // Fy0 at gamma = 0, phi = 0 (for Mz', 4.E32 / 4.E74). (MF 5.2 takes the trail on Fy instead.)
+    const double fy0_g0 = mf52_ || same_as_gamma0 ? fy0
+                          : hinted                ? hints.fy0_gamma0
+                                                  : lateral_curve_gamma0(fz, dfz, lmu, kya0).value(alpha_s);
 
     // ---- combined slip Fx (4.E50-4.E57) ----
     double gxa = 1.0;
