@@ -81,6 +81,9 @@
 // times per deflected axis, and the combined steady model once; nothing is tabulated.
 // advance() with the caller's LoadCharacteristicsCache (transient_model.hpp) skips
 // characteristics() while (Fz, mu) stays exactly the cached pair (a wheel step's probes).
+// A steady model with Magic Formula pure-slip curves (SteadyStateModel::pure_slip_curves_mf) has
+// them evaluated inline, bit for bit; the combined evaluation gets tan(alpha') and the last pure
+// lateral curve value as SlipHints (equal to the unhinted evaluation to rounding).
 // advance(): backward Euler per deflection (solved in the slip tangent S, so each iteration is
 // one pure-curve evaluation and no nested inversion), L-stable for the stiff cases (small
 // relaxation length near the limit, standstill sliding, load drop) at any dt; gamma_lag by the
