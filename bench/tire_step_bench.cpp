@@ -14,6 +14,7 @@
 
 #include "deckhand/tire_io/tire_loader.hpp"
 #include "deckhand/tire_model/model_registry.hpp"
+#include "deckhand/tire_model/wheel_step.hpp"
 
 namespace {
 
@@ -93,6 +94,38 @@ BENCHMARK_CAPTURE(BM_WheelStep, mf_turn_slip_transient_held_load, true, true);
 BENCHMARK_CAPTURE(BM_WheelStep, mf_transient, false, false)->Iterations(4096);
 BENCHMARK_CAPTURE(BM_WheelStep, mf_turn_slip_transient, true, false)->Iterations(4096);
 BENCHMARK_CAPTURE(BM_WheelStep, mf_turn_slip_transient_held_load, true, true)->Iterations(4096);
+
+// One wheel step with its sensitivity (step_wheel: the step and 8 probes at +-Vcx, Vcy, spin and
+// yaw rate), the tire service's work per wheel per frame, same manoeuvre with turn slip.
+void BM_WheelStepWithSensitivity(benchmark::State& state) {
+  const auto steady = make_steady_state_model("mf", main_tire());
+  const auto transient = make_transient_model(*steady, main_tire());
+  const WheelTire tire = make_wheel_tire(main_tire(), steady.get(), transient.get());
+  TransientOptions opt;
+  opt.steady.turn_slip = true;
+  TransientState x;
+  constexpr double dt_s = 1e-3;
+  constexpr std::size_t kSamples = 4096;
+  std::vector<ContactKinematics> kin(kSamples);
+  for (std::size_t i = 0; i < kSamples; ++i) {
+    const double t = static_cast<double>(i) * dt_s;
+    ContactKinematics& k = kin[i];
+    k.fz_N = 36000.0;
+    k.mu = 0.9;
+    k.vcx_mps = 0.3 * std::cos(0.7 * t);
+    k.vcy_mps = 0.1 * std::sin(1.3 * t);
+    k.spin_radps = k.vcx_mps / 0.33;
+    k.yaw_rate_radps = 0.2 * std::sin(0.9 * t);
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(step_wheel(tire, x, kin[i], opt, dt_s, true));
+    if (++i == kSamples) i = 0;
+  }
+}
+BENCHMARK(BM_WheelStepWithSensitivity);
+// Instructions: callgrind --toggle-collect='*step_wheel*' of this (4096 frames of 9 advances).
+BENCHMARK(BM_WheelStepWithSensitivity)->Iterations(4096);
 
 // Load reference: 16 std::atan calls (about what one wheel step makes). On this shared machine
 // absolute times drift with the load; the ratio WheelStep / AtanReference of one run does not.

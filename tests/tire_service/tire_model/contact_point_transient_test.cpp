@@ -831,6 +831,57 @@ TEST(TransientTireWithMagicFormula, InlineMfCurvesGiveExactlyTheModelsPureSlipSt
   EXPECT_FALSE(plain_cache.has_mf_curves);
 }
 
+// The cache keeps each axis' first deflection update at its load (a wheel step: the step) and hands
+// it to later updates with exactly its inputs (the probes of the other axis' slip velocity and of
+// the yaw rate): each probe of a frame with the frame's cache is bit for bit the probe alone (its
+// own cache), through a manoeuvre past the peak, both rolling directions and the blend, turn slip on.
+TEST(TransientTireWithMagicFormula, ProbesSharingTheFramesCacheGiveExactlyTheProbesAlone) {
+  MfFixture f;
+  TransientOptions o;
+  o.steady.turn_slip = true;
+  TransientState s;
+  int kept = 0;
+  for (int i = 0; i < 1500; ++i) {
+    const double t = 1e-3 * i;
+    ContactKinematics k;
+    k.fz_N = f.data.mf.FNOMIN * (1.0 + 0.2 * std::sin(0.5 * t));
+    k.mu = f.data.mf.reference_mu;
+    k.vcx_mps = 1.5 * std::cos(1.1 * t);
+    k.vcy_mps = 0.8 * std::sin(1.7 * t);
+    k.spin_radps = k.vcx_mps * (1.0 + 0.1 * std::sin(2.3 * t)) / f.steady->effective_rolling_radius_m(k.fz_N);
+    k.yaw_rate_radps = 0.3 * std::sin(0.7 * t);
+    LoadCharacteristicsCache frame;
+    const TransientState start = s;
+    TransientOutput out;
+    f.model->advance(s, k, o, 1e-3, out, frame);
+    for (int probe = 0; probe < 8; ++probe) {
+      ContactKinematics kp = k;
+      const double h = probe % 2 == 0 ? 1e-3 : -1e-3;
+      switch (probe / 2) {
+        case 0: kp.vcx_mps += h; break;
+        case 1: kp.vcy_mps += h; break;
+        case 2: kp.spin_radps += h; break;
+        default: kp.yaw_rate_radps += h; break;
+      }
+      TransientState shared = start, alone = start;
+      TransientOutput o_shared, o_alone;
+      LoadCharacteristicsCache own;
+      f.model->advance(shared, kp, o, 1e-3, o_shared, frame);
+      f.model->advance(alone, kp, o, 1e-3, o_alone, own);
+      ASSERT_EQ(o_shared.force.fx_N, o_alone.force.fx_N) << t << " " << probe;
+      ASSERT_EQ(o_shared.force.fy_N, o_alone.force.fy_N) << t << " " << probe;
+      ASSERT_EQ(o_shared.force.mz_Nm, o_alone.force.mz_Nm) << t << " " << probe;
+      ASSERT_EQ(o_shared.alpha_transient_rad, o_alone.alpha_transient_rad) << t << " " << probe;
+      ASSERT_EQ(shared.x, alone.x) << t << " " << probe;
+    }
+    // The kept updates are the step's own.
+    ASSERT_EQ(frame.axis_update[0].d, s.u_m());
+    ASSERT_EQ(frame.axis_update[1].d, s.v_m());
+    kept += frame.axis_update[0].owner != nullptr && frame.axis_update[1].owner != nullptr;
+  }
+  EXPECT_EQ(kept, 1500);
+}
+
 }  // namespace
 }  // namespace deckhand::tire_model
 

@@ -303,6 +303,36 @@ class ContactPointTransientModel final : public TransientTireModel {
     return r;
   }
 
+  // The cache's kept update of an axis (the first one at its load entry: in a wheel step the step
+  // itself, whose probes of the other axis' slip velocity and of the yaw rate leave this axis'
+  // inputs unchanged) if every input of solve_axis is exactly the same (the axis curve is the
+  // cache's load entry, the carcass this model's): then r is its result and true.
+  bool take_kept(const LoadCharacteristicsCache::AxisUpdate& k, const AxisCurve& c, double d_n, double a, double w,
+                 double dt, double vcx, AxisState& r) const {
+    // Exactly: equal and the same sign of zero (NaN never matches).
+    auto same = [](double x, double y) { return x == y && std::signbit(x) == std::signbit(y); };
+    if (!(k.owner == this && k.nonlinear == c.nonlinear && same(k.d_n, d_n) && same(k.slip_velocity, a) &&
+          same(k.relaxation_speed, w) && same(k.dt, dt) && same(k.vcx, vcx))) {
+      return false;
+    }
+    r.d_m = k.d;
+    r.tangent = k.tangent;
+    r.slip = k.slip;
+    r.rate = k.rate;
+    r.curve_force_N = k.curve_force;
+    return true;
+  }
+  // solve_axis through the cache's kept update (kept: nullptr = no cache).
+  void solve_axis_kept(const AxisCurve& c, double d_n, double a, double w, double dt, double fz, double mu,
+                       double vcx, const SteadyStateOptions& pure, LoadCharacteristicsCache::AxisUpdate* kept,
+                       AxisState& r) const {
+    if (kept != nullptr && take_kept(*kept, c, d_n, a, w, dt, vcx, r)) return;
+    r = solve_axis(c, d_n, a, w, dt, fz, mu, vcx, pure);
+    if (kept != nullptr && kept->owner == nullptr) {
+      *kept = {this, c.nonlinear, d_n, a, w, dt, vcx, r.d_m, r.tangent, r.slip, r.rate, r.curve_force_N};
+    }
+  }
+
   // Root on the ascending branch, in the slip tangent: F(S)/C + dtw S = yn, S in [0, S_pk] (linear
   // in S, so a curve evaluation needs no tan and the deflection no inverse).
   // Each iterate solves the approximate equation (p Fa(S) + q)/C + dtw S = yn, Fa the model-free
@@ -433,6 +463,7 @@ class ContactPointTransientModel final : public TransientTireModel {
       cache.fz_N = fz;
       cache.mu = mu;
       cache.load_sensitivity = pure.load_sensitivity;
+      cache.axis_update = {};
     }
     return cache.ch;
   }
@@ -464,8 +495,9 @@ class ContactPointTransientModel final : public TransientTireModel {
     lat.mf_curves = mf_curves;
     lon.mf_curves = mf_curves;
 
-    const AxisState ax = solve_axis(lon, s0.u_m(), -vsx, w, dt, fz, mu, kin.vcx_mps, pure);
-    const AxisState ay = solve_axis(lat, s0.v_m(), -vsy, w, dt, fz, mu, kin.vcx_mps, pure);
+    AxisState ax, ay;
+    solve_axis_kept(lon, s0.u_m(), -vsx, w, dt, fz, mu, kin.vcx_mps, pure, loaded ? &cache.axis_update[0] : nullptr, ax);
+    solve_axis_kept(lat, s0.v_m(), -vsy, w, dt, fz, mu, kin.vcx_mps, pure, loaded ? &cache.axis_update[1] : nullptr, ay);
     s1.u_m() = ax.d_m;
     s1.v_m() = ay.d_m;
     rates.u_m() = ax.rate;

@@ -447,8 +447,8 @@ class MagicFormulaModel final : public SteadyStateModel {
       const double cxa = p_.RCX1;
       const double exa = std::min(p_.REX1 + p_.REX2 * dfz, 1.0);
       const double shxa = p_.RHX1;
-      const double g0 = shxa != 0.0 ? mf_cos(bxa, cxa, exa, shxa) : 1.0;
-      gxa = mf_cos(bxa, cxa, exa, alpha_s + shxa) / g0;
+      gxa = mf_cos(bxa, cxa, exa, alpha_s + shxa);
+      if (shxa != 0.0) gxa /= mf_cos(bxa, cxa, exa, shxa);   // G0 = 1 without the shift
     }
     const double fx = gxa * fx0;
 
@@ -459,8 +459,8 @@ class MagicFormulaModel final : public SteadyStateModel {
       const double cyk = p_.RCY1;
       const double eyk = std::min(p_.REY1 + p_.REY2 * dfz, 1.0);
       const double shyk = p_.RHY1 + p_.RHY2 * dfz;
-      const double g0 = shyk != 0.0 ? mf_cos(byk, cyk, eyk, shyk) : 1.0;
-      gyk = mf_cos(byk, cyk, eyk, kappa + shyk) / g0;
+      gyk = mf_cos(byk, cyk, eyk, kappa + shyk);
+      if (shyk != 0.0) gyk /= mf_cos(byk, cyk, eyk, shyk);
     }
     double svyk = 0.0;
     if (p_.RVY1 != 0.0 || p_.RVY2 != 0.0 || p_.RVY3 != 0.0) {

@@ -63,6 +63,17 @@ struct LoadCharacteristicsCache {
   SlipCharacteristics ch;           // steady_state().characteristics(fz_N, mu, pure-slip options)
   bool has_mf_curves = false;       // steady_state().characteristics_and_mf_curves(..., ch, mf_curves)
   mf::MfPureSlipCurves mf_curves;
+  // The first deflection update of each axis (0 longitudinal, 1 lateral) at this load entry, with
+  // every input it depends on: a later update with exactly these inputs gets it without solving
+  // again (bit for bit) - in a wheel step the probes that move only the other axis' slip velocity
+  // or the yaw rate (wheel_step.hpp). Cleared with a new load entry.
+  struct AxisUpdate {
+    const void* owner = nullptr;   // the transient model that made it (nullptr: empty)
+    bool nonlinear = true;
+    double d_n = 0.0, slip_velocity = 0.0, relaxation_speed = 0.0, dt = 0.0, vcx = 0.0;   // inputs
+    double d = 0.0, tangent = 0.0, slip = 0.0, rate = 0.0, curve_force = 0.0;           // result
+  };
+  std::array<AxisUpdate, 2> axis_update{};
 };
 
 class TransientTireModel {
