@@ -558,6 +558,53 @@ struct MfFixture {
   }
 };
 
+// The force of every step is the steady model at that step's transient slips (kappa', alpha',
+// camber; no yaw rate, so phi = 0 and no twist), also with turn slip on, where the aligning moment's
+// gamma = 0 pure curve (4.E74) is the inversion's last curve value: the two routes differ in the
+// rounding of tan(atan(S)) only. A manoeuvre through the ascending branch, past the peak, braking
+// and driving, both rolling directions; steps below 0.01 m/s are skipped (the transient model blends
+// the rolling directions there, contact_point_transient.hpp).
+TEST(TransientTireWithMagicFormula, EveryStepsForceIsTheSteadyModelAtItsTransientSlips) {
+  MfFixture f;
+  constexpr double kRoundingTol = 1e-9;   // relative to Fz (Fz R0 for Mz)
+  for (bool turn_slip : {false, true}) {
+    TransientOptions o = bare_options();
+    o.steady.turn_slip = turn_slip;
+    TransientState s;
+    TransientOutput out;
+    int compared = 0, past_peak = 0;
+    const double peak_alpha = f.steady->characteristics(f.data.mf.FNOMIN, f.data.mf.reference_mu, o.steady).peak_alpha_rad;
+    for (int i = 0; i < 6000; ++i) {
+      const double t = 1e-3 * i;
+      ContactKinematics k;
+      k.fz_N = f.data.mf.FNOMIN * (1.0 + 0.2 * std::sin(0.5 * t));
+      k.mu = f.data.mf.reference_mu;
+      k.vcx_mps = 3.0 * std::cos(0.6 * t);
+      k.vcy_mps = 1.5 * std::sin(1.7 * t);
+      k.spin_radps = k.vcx_mps * (1.0 + 0.1 * std::sin(2.3 * t)) / f.steady->effective_rolling_radius_m(k.fz_N);
+      f.model->advance(s, k, o, 1e-3, out);
+      if (std::abs(k.vcx_mps) < 0.01) continue;
+      SlipInputs in;
+      in.kappa = std::clamp(out.kappa_transient, -1.0, 10.0);
+      in.alpha_rad = out.alpha_transient_rad;
+      in.gamma_rad = out.gamma_effective_rad;
+      in.fz_N = k.fz_N;
+      in.mu = k.mu;
+      in.vcx_mps = k.vcx_mps;
+      const ForceMoment ref = f.steady->evaluate(in, o.steady);
+      const double tol = kRoundingTol * k.fz_N;
+      EXPECT_NEAR(out.force.fx_N, ref.fx_N, tol) << t;
+      EXPECT_NEAR(out.force.fy_N, ref.fy_N, tol) << t;
+      EXPECT_NEAR(out.force.mz_Nm, ref.mz_Nm, tol * f.data.mf.UNLOADED_RADIUS) << t;
+      ++compared;
+      if (std::abs(out.alpha_transient_rad) > peak_alpha) ++past_peak;
+    }
+    EXPECT_GT(compared, 5000);
+    EXPECT_GT(past_peak, 200);   // the post-peak map is exercised too
+    EXPECT_LT(past_peak, compared - 1000);
+  }
+}
+
 TEST(TransientTireWithMagicFormula, SteadyStateEqualsTheMagicFormula) {
   MfFixture f;
   const TransientOptions o = bare_options();
@@ -721,5 +768,120 @@ TEST(TransientTire, LoadCharacteristicsCacheGivesExactlyTheUncachedStep) {
   EXPECT_TRUE(tires_differ);   // else the second tire could not catch a stale entry
 }
 
+// The Magic Formula as a model without the Magic Formula form of its pure-slip curves: every call
+// forwarded except pure_slip_curves_mf (the default: none), so the transient model calls the pure
+// curves instead of evaluating them inline.
+class WithoutMfCurves final : public SteadyStateModel {
+ public:
+  explicit WithoutMfCurves(const SteadyStateModel& m) : m_(m) {}
+  std::string_view name() const override { return m_.name(); }
+  ForceMoment evaluate(const SlipInputs& in, const SteadyStateOptions& o) const override { return m_.evaluate(in, o); }
+  ForceMoment evaluate_with_hints(const SlipInputs& in, const SteadyStateOptions& o, const SlipHints& h) const override {
+    return m_.evaluate_with_hints(in, o, h);
+  }
+  SlipCharacteristics characteristics(double fz, double mu, const SteadyStateOptions& o) const override {
+    return m_.characteristics(fz, mu, o);
+  }
+  double pure_lateral_force_at_tangent_N(double t, double fz, double mu, double v, const SteadyStateOptions& o) const override {
+    return m_.pure_lateral_force_at_tangent_N(t, fz, mu, v, o);
+  }
+  double pure_longitudinal_force_N(double k, double fz, double mu, double v, const SteadyStateOptions& o) const override {
+    return m_.pure_longitudinal_force_N(k, fz, mu, v, o);
+  }
+  double effective_rolling_radius_m(double fz) const override { return m_.effective_rolling_radius_m(fz); }
+  double nominal_load_N() const override { return m_.nominal_load_N(); }
+
+ private:
+  const SteadyStateModel& m_;
+};
+
+// The inline evaluation of the Magic Formula's pure-slip curves in the inversion is an optimisation
+// only: steps through a manoeuvre (ascending branch and past the peak, both rolling directions and
+// the blend between them, changing and held loads, turn slip) are bit for bit the steps that call
+// the model's pure-slip curves.
+TEST(TransientTireWithMagicFormula, InlineMfCurvesGiveExactlyTheModelsPureSlipSteps) {
+  MfFixture f;
+  mf::MfPureSlipCurves curves;
+  ASSERT_TRUE(f.steady->pure_slip_curves_mf(f.data.mf.FNOMIN, 0.9, SteadyStateOptions{}, curves));
+  const WithoutMfCurves plain_steady(*f.steady);
+  const auto plain_model = make_contact_point_transient_model(plain_steady, f.data);
+  TransientOptions o = bare_options();
+  o.steady.turn_slip = true;
+  o.low_speed_damping = true;
+  LoadCharacteristicsCache cache, plain_cache;
+  TransientState s, s_plain;
+  for (int i = 0; i < 3000; ++i) {
+    const double t = 1e-3 * i;
+    ContactKinematics k;
+    k.fz_N = f.data.mf.FNOMIN * (i % 400 < 200 ? 1.0 : 1.0 + 0.2 * std::sin(0.5 * t));
+    k.mu = f.data.mf.reference_mu;
+    k.vcx_mps = 2.0 * std::cos(0.9 * t);
+    k.vcy_mps = 1.2 * std::sin(1.7 * t);
+    k.spin_radps = k.vcx_mps * (1.0 + 0.1 * std::sin(2.3 * t)) / f.steady->effective_rolling_radius_m(k.fz_N);
+    k.yaw_rate_radps = 0.3 * std::sin(0.7 * t);
+    TransientOutput out, out_plain;
+    f.model->advance(s, k, o, 1e-3, out, cache);
+    plain_model->advance(s_plain, k, o, 1e-3, out_plain, plain_cache);
+    ASSERT_EQ(out.force.fx_N, out_plain.force.fx_N) << t;
+    ASSERT_EQ(out.force.fy_N, out_plain.force.fy_N) << t;
+    ASSERT_EQ(out.force.mz_Nm, out_plain.force.mz_Nm) << t;
+    ASSERT_EQ(s.x, s_plain.x) << t;
+  }
+  EXPECT_TRUE(cache.has_mf_curves);
+  EXPECT_FALSE(plain_cache.has_mf_curves);
+}
+
+// The cache keeps each axis' first deflection update at its load (a wheel step: the step) and hands
+// it to later updates with exactly its inputs (the probes of the other axis' slip velocity and of
+// the yaw rate): each probe of a frame with the frame's cache is bit for bit the probe alone (its
+// own cache), through a manoeuvre past the peak, both rolling directions and the blend, turn slip on.
+TEST(TransientTireWithMagicFormula, ProbesSharingTheFramesCacheGiveExactlyTheProbesAlone) {
+  MfFixture f;
+  TransientOptions o;
+  o.steady.turn_slip = true;
+  TransientState s;
+  int kept = 0;
+  for (int i = 0; i < 1500; ++i) {
+    const double t = 1e-3 * i;
+    ContactKinematics k;
+    k.fz_N = f.data.mf.FNOMIN * (1.0 + 0.2 * std::sin(0.5 * t));
+    k.mu = f.data.mf.reference_mu;
+    k.vcx_mps = 1.5 * std::cos(1.1 * t);
+    k.vcy_mps = 0.8 * std::sin(1.7 * t);
+    k.spin_radps = k.vcx_mps * (1.0 + 0.1 * std::sin(2.3 * t)) / f.steady->effective_rolling_radius_m(k.fz_N);
+    k.yaw_rate_radps = 0.3 * std::sin(0.7 * t);
+    LoadCharacteristicsCache frame;
+    const TransientState start = s;
+    TransientOutput out;
+    f.model->advance(s, k, o, 1e-3, out, frame);
+    for (int probe = 0; probe < 8; ++probe) {
+      ContactKinematics kp = k;
+      const double h = probe % 2 == 0 ? 1e-3 : -1e-3;
+      switch (probe / 2) {
+        case 0: kp.vcx_mps += h; break;
+        case 1: kp.vcy_mps += h; break;
+        case 2: kp.spin_radps += h; break;
+        default: kp.yaw_rate_radps += h; break;
+      }
+      TransientState shared = start, alone = start;
+      TransientOutput o_shared, o_alone;
+      LoadCharacteristicsCache own;
+      f.model->advance(shared, kp, o, 1e-3, o_shared, frame);
+      f.model->advance(alone, kp, o, 1e-3, o_alone, own);
+      ASSERT_EQ(o_shared.force.fx_N, o_alone.force.fx_N) << t << " " << probe;
+      ASSERT_EQ(o_shared.force.fy_N, o_alone.force.fy_N) << t << " " << probe;
+      ASSERT_EQ(o_shared.force.mz_Nm, o_alone.force.mz_Nm) << t << " " << probe;
+      ASSERT_EQ(o_shared.alpha_transient_rad, o_alone.alpha_transient_rad) << t << " " << probe;
+      ASSERT_EQ(shared.x, alone.x) << t << " " << probe;
+    }
+    // The kept updates are the step's own.
+    ASSERT_EQ(frame.axis_update[0].d, s.u_m());
+    ASSERT_EQ(frame.axis_update[1].d, s.v_m());
+    kept += frame.axis_update[0].owner != nullptr && frame.axis_update[1].owner != nullptr;
+  }
+  EXPECT_EQ(kept, 1500);
+}
+
 }  // namespace
 }  // namespace deckhand::tire_model
+

@@ -12,6 +12,7 @@
 #include "deckhand/tire_model/magic_formula.hpp"
 #include "deckhand/tire_model/mf_from_properties.hpp"
 #include "reference_tires.hpp"
+#include "slip_grid.hpp"
 #include "deckhand/numeric/constants.hpp"
 
 namespace deckhand::tire_model {
@@ -151,6 +152,98 @@ TEST(MagicFormula, PureSlipCurvesEqualEvaluateAtThatPoint) {
         }
       }
     }
+  }
+}
+
+// The pure-slip curves in Magic Formula form (what the transient model evaluates inline in its
+// inversion) are the model's pure-slip forces bit for bit, in both slip-argument modes, both load
+// modes and rolling directions; the characteristics that come with them are characteristics().
+TEST(MagicFormula, PureSlipCurvesInMfFormAreThePureSlipForcesBitForBit) {
+  std::vector<MagicFormulaCoefficients> tires = {tire_io::read_tir_magic_formula(fixture("52")),
+                                                 tire_io::read_tir_magic_formula(fixture("61")),
+                                                 mf_coefficients_from_properties(thesis_tire())};
+  for (const auto& mf : tires) {
+    for (MfSlipArguments args : {MfSlipArguments::tangent, MfSlipArguments::angle}) {
+      const auto m = make_magic_formula_model(data_from(mf), args);
+      for (bool load_sensitivity : {true, false}) {
+        SteadyStateOptions o;
+        o.load_sensitivity = load_sensitivity;
+        for (double load : {0.4, 1.0, 1.7}) {
+          for (double mu : {0.5, mf.reference_mu}) {
+            const double fz = load * mf.FNOMIN;
+            SlipCharacteristics ch;
+            mf::MfPureSlipCurves c;
+            ASSERT_TRUE(m->characteristics_and_mf_curves(fz, mu, o, ch, c));
+            const SlipCharacteristics ref = m->characteristics(fz, mu, o);
+            EXPECT_EQ(ch.cornering_stiffness_N_per_rad, ref.cornering_stiffness_N_per_rad);
+            EXPECT_EQ(ch.camber_stiffness_N_per_rad, ref.camber_stiffness_N_per_rad);
+            EXPECT_EQ(ch.peak_fy_N, ref.peak_fy_N);
+            EXPECT_EQ(ch.peak_tan_alpha, ref.peak_tan_alpha);
+            EXPECT_EQ(ch.peak_kappa, ref.peak_kappa);
+            for (double vcx : {1.0, -1.0}) {
+              for (double s : {-1.2, -0.3, -0.05, 0.0, 0.02, 0.1, 0.4, 1.5}) {
+                EXPECT_EQ(c.lateral_force(std::tan(s)), m->pure_lateral_force_at_tangent_N(std::tan(s), fz, mu, vcx, o));
+                const double kappa = std::max(s, -1.0);
+                EXPECT_EQ(c.longitudinal_force(kappa, vcx), m->pure_longitudinal_force_N(kappa, fz, mu, vcx, o));
+              }
+            }
+          }
+        }
+      }
+      mf::MfPureSlipCurves c;
+      EXPECT_FALSE(m->pure_slip_curves_mf(0.0, 0.9, SteadyStateOptions{}, c));   // unloaded: no curves
+    }
+  }
+}
+
+// evaluate_with_hints() (the transient model passes tan(alpha) and the pure lateral curve there
+// from its inversion) is evaluate() to rounding at every grid point, each file, both load modes and
+// rolling directions; and the curve hint is used: the Fy0 of Mz' (4.E74), and Fy0 itself without
+// camber and turn slip (a wrong hint moves Mz, or Fy).
+TEST(MagicFormula, HintsOfTheCallerGiveTheUnhintedResultToRounding) {
+  constexpr double kRoundingTol = 1e-12;   // relative to Fz (and Fz R0): the routes differ in rounding only
+  std::vector<MagicFormulaCoefficients> tires = {tire_io::read_tir_magic_formula(fixture("52")),
+                                                 tire_io::read_tir_magic_formula(fixture("61")),
+                                                 tire_io::read_tir_magic_formula(fixture("62")),
+                                                 mf_coefficients_from_properties(thesis_tire())};
+  for (const auto& mf : tires) {
+    const auto m = make_magic_formula_model(data_from(mf));
+    int mz_moved = 0, mz_reads_curve = 0, fy_moved = 0, fy_reads_curve = 0;
+    for (bool load_sensitivity : {true, false}) {
+      for (double vcx : {1.0, -1.0}) {
+        testing::for_each_slip_grid_point(mf.FNOMIN, [&](SteadyStateOptions o, SlipInputs in) {
+          o.load_sensitivity = load_sensitivity;
+          in.mu = 0.8;
+          in.vcx_mps = vcx;
+          SlipHints h;
+          h.tan_alpha = std::tan(in.alpha_rad);
+          h.pure_fy_N = m->pure_lateral_force_at_tangent_N(h.tan_alpha, in.fz_N, in.mu, vcx, o);
+          const ForceMoment plain = m->evaluate(in, o);
+          const ForceMoment hinted = m->evaluate_with_hints(in, o, h);
+          const double tol = kRoundingTol * in.fz_N;
+          EXPECT_NEAR(hinted.fx_N, plain.fx_N, tol);
+          EXPECT_NEAR(hinted.fy_N, plain.fy_N, tol);
+          EXPECT_NEAR(hinted.mz_Nm, plain.mz_Nm, tol * mf.UNLOADED_RADIUS);
+          // Without camber and turn slip the hint is Fy0 itself (Fy moves with it); else it is the
+          // gamma = phi = 0 curve of Mz' alone.
+          h.pure_fy_N += 0.1 * in.fz_N;
+          const ForceMoment wrong = m->evaluate_with_hints(in, o, h);
+          if (!o.turn_slip && in.gamma_rad == 0.0) {
+            ++fy_reads_curve;
+            if (std::abs(wrong.fy_N - plain.fy_N) > 1e-3 * in.fz_N) ++fy_moved;
+          } else {
+            ++mz_reads_curve;
+            if (std::abs(wrong.mz_Nm - plain.mz_Nm) > 1e-6 * in.fz_N * mf.UNLOADED_RADIUS) ++mz_moved;
+          }
+        });
+      }
+    }
+    // Wherever the trail is not zero (4.E73: it vanishes far past the trail peak) a wrong hint shows;
+    // MF 5.2 files (FITTYP 6, 21) take the trail on Fy instead (magic_formula.hpp): no Fy0 there.
+    const bool mf52 = mf.FITTYP == 6 || mf.FITTYP == 21;
+    if (mf52) EXPECT_EQ(mz_moved, 0);
+    else EXPECT_GT(mz_moved, mz_reads_curve / 2);
+    EXPECT_GT(fy_moved, fy_reads_curve / 2);   // gxk (4.E62) weakens it at large kappa only
   }
 }
 

@@ -11,6 +11,7 @@
 #include "deckhand/numeric/constants.hpp"
 #include "deckhand/numeric/smooth.hpp"
 #include "deckhand/tire_model/detail/elasto_plastic.hpp"
+#include "deckhand/tire_model/detail/incremental_tangent.hpp"
 
 namespace deckhand::tire_model {
 namespace {
@@ -98,6 +99,9 @@ struct AxisCurve {
   double sigma0_m = 0.0;          // K / C: relaxation length at zero slip
   bool loaded = false;
   bool nonlinear = true;
+  // The steady model's pure-slip curves in Magic Formula form, if it has them (evaluated inline by
+  // curve_force, bit for bit its pure_*_force_N); nullptr: call the model.
+  const mf::MfPureSlipCurves* mf_curves = nullptr;
 };
 
 double capped(double tangent) { return std::clamp(tangent, -kTangentCap, kTangentCap); }
@@ -174,6 +178,9 @@ struct AxisState {
   double slip = 0.0;       // alpha' (rad) or kappa' for the steady model
   double rate = 0.0;       // dd/dt at d
   double sigma_m = 0.0;    // relaxation length d / S
+  // The pure-slip curve force at `tangent` when the inversion evaluated it there unblended (the
+  // final steady evaluation's hint, SlipHints::pure_fy_N); NaN if not.
+  double curve_force_N = SlipHints::kUnknown;
 };
 
 // Rate dd/dt at deflection d with slip tangent S (general form of the header's ODE).
@@ -235,6 +242,9 @@ class ContactPointTransientModel final : public TransientTireModel {
   double curve_force(const AxisCurve& c, double s, double fz, double mu, double vcx,
                      const SteadyStateOptions& pure) const {
     auto one = [&](double v) {
+      if (c.mf_curves != nullptr) {
+        return c.axis == Axis::kLateral ? c.mf_curves->lateral_force(s) : c.mf_curves->longitudinal_force(s, v);
+      }
       return c.axis == Axis::kLateral ? steady_.pure_lateral_force_at_tangent_N(s, fz, mu, v, pure)
                                       : steady_.pure_longitudinal_force_N(s, fz, mu, v, pure);
     };
@@ -244,14 +254,15 @@ class ContactPointTransientModel final : public TransientTireModel {
   }
 
   // Combined steady evaluation, blended across the rolling direction as curve_force.
-  ForceMoment steady_force(SlipInputs in, const SteadyStateOptions& opt) const {
+  // hints: what the deflection updates already know of the point (hints.pure_fy_N only when unblended).
+  ForceMoment steady_force(SlipInputs in, const SteadyStateOptions& opt, const SlipHints& hints) const {
     const double vcx = in.vcx_mps;
-    if (std::abs(vcx) >= kDirectionBlendSpeed_mps) return steady_.evaluate(in, opt);
+    if (std::abs(vcx) >= kDirectionBlendSpeed_mps) return steady_.evaluate_with_hints(in, opt, hints);
     const double r = smoothstep(0.5 * (vcx / kDirectionBlendSpeed_mps + 1.0));
     in.vcx_mps = kDirectionBlendSpeed_mps;
-    const ForceMoment fwd = steady_.evaluate(in, opt);
+    const ForceMoment fwd = steady_.evaluate_with_hints(in, opt, hints);
     in.vcx_mps = -kDirectionBlendSpeed_mps;
-    const ForceMoment bwd = steady_.evaluate(in, opt);
+    const ForceMoment bwd = steady_.evaluate_with_hints(in, opt, hints);
     return ForceMoment{r * fwd.fx_N + (1.0 - r) * bwd.fx_N, r * fwd.fy_N + (1.0 - r) * bwd.fy_N,
                        r * fwd.mz_Nm + (1.0 - r) * bwd.mz_Nm};
   }
@@ -283,13 +294,43 @@ class ContactPointTransientModel final : public TransientTireModel {
     } else {
       const double g_peak = c.d_peak_m - yn + dtw * capped(c.peak_tangent);
       if (g_peak <= 0.0) {
-        solve_post_peak(c, yn, an, dtw, dt, sgn, r);
+        solve_post_peak(c, yn, an, dtw, dt, sgn, sgn * d_n, r);
       } else {
         solve_ascending(c, yn, dtw, sgn, fz, mu, vcx, pure, r);
       }
     }
     r.rate = axis_rate(c, r.d_m, r.tangent, a, w);
     return r;
+  }
+
+  // The cache's kept update of an axis (the first one at its load entry: in a wheel step the step
+  // itself, whose probes of the other axis' slip velocity and of the yaw rate leave this axis'
+  // inputs unchanged) if every input of solve_axis is exactly the same (the axis curve is the
+  // cache's load entry, the carcass this model's): then r is its result and true.
+  bool take_kept(const LoadCharacteristicsCache::AxisUpdate& k, const AxisCurve& c, double d_n, double a, double w,
+                 double dt, double vcx, AxisState& r) const {
+    // Exactly: equal and the same sign of zero (NaN never matches).
+    auto same = [](double x, double y) { return x == y && std::signbit(x) == std::signbit(y); };
+    if (!(k.owner == this && k.nonlinear == c.nonlinear && same(k.d_n, d_n) && same(k.slip_velocity, a) &&
+          same(k.relaxation_speed, w) && same(k.dt, dt) && same(k.vcx, vcx))) {
+      return false;
+    }
+    r.d_m = k.d;
+    r.tangent = k.tangent;
+    r.slip = k.slip;
+    r.rate = k.rate;
+    r.curve_force_N = k.curve_force;
+    return true;
+  }
+  // solve_axis through the cache's kept update (kept: nullptr = no cache).
+  void solve_axis_kept(const AxisCurve& c, double d_n, double a, double w, double dt, double fz, double mu,
+                       double vcx, const SteadyStateOptions& pure, LoadCharacteristicsCache::AxisUpdate* kept,
+                       AxisState& r) const {
+    if (kept != nullptr && take_kept(*kept, c, d_n, a, w, dt, vcx, r)) return;
+    r = solve_axis(c, d_n, a, w, dt, fz, mu, vcx, pure);
+    if (kept != nullptr && kept->owner == nullptr) {
+      *kept = {this, c.nonlinear, d_n, a, w, dt, vcx, r.d_m, r.tangent, r.slip, r.rate, r.curve_force_N};
+    }
   }
 
   // Root on the ascending branch, in the slip tangent: F(S)/C + dtw S = yn, S in [0, S_pk] (linear
@@ -324,12 +365,13 @@ class ContactPointTransientModel final : public TransientTireModel {
       return std::clamp(c.approx_a1 * z + c.approx_a2 * z * z, 0.0, c.peak_tangent);
     };
     double t = dtw > 0.0 ? approx_solve() : std::min(approx_inverse(c, cf * yn), c.peak_tangent);
-    double fa_prev = 0.0, f_prev = 0.0, t_eval = t;
+    double fa_prev = 0.0, f_prev = 0.0, t_eval = t, f_eval = 0.0;
     bool have_prev = false;
     int side = 0;  // Illinois: which end was kept last
     for (int it = 0; it < kMaxCurveEvaluations; ++it) {
       t_eval = t;
       const double force = sgn * curve_force(c, sgn * t, fz, mu, vcx, pure);
+      f_eval = force;
       const double g = force / cf + dtw * t - yn;
       if (std::abs(g) <= tol || it + 1 == kMaxCurveEvaluations) break;
       if (g < 0.0) {
@@ -367,22 +409,25 @@ class ContactPointTransientModel final : public TransientTireModel {
     r.d_m = sgn * (yn - dtw * t_eval);
     r.tangent = sgn * t_eval;
     r.slip = c.axis == Axis::kLateral ? std::atan(r.tangent) : r.tangent;
+    if (std::abs(vcx) >= kDirectionBlendSpeed_mps) r.curve_force_N = sgn * f_eval;
   }
 
-  // Root beyond the peak (closed-form map, no curve evaluations): d in [d_pk, yn].
-  void solve_post_peak(const AxisCurve& c, double yn, double an, double dtw, double dt, double sgn,
+  // Root beyond the peak (closed-form map, no curve evaluations): d in [d_pk, yn]. dn_prev: the
+  // deflection before the step, on this side's axis (sgn d_n).
+  void solve_post_peak(const AxisCurve& c, double yn, double an, double dtw, double dt, double sgn, double dn_prev,
                        AxisState& r) const {
     const double theta_pk = theta_peak(c);
     double d = yn;
     // The tangent at the last iterate: the solve usually returns it, and then its tan is reused.
     double x_last = -1.0, tan_last = 0.0;
+    detail::IncrementalTangent tangent;   // Newton steps after the first: no std::tan
     if (dt > 0.0) {
       const elasto_plastic::Element ep = element(c);
       const double h = elasto_plastic::step_switch(ep, an);   // sgn(d) = sgn(y) here
       auto g = [&](double x, double& dg) {
         double dth = 0.0;
         const double th = post_peak_theta(c, theta_pk, x, dth);
-        const double t = std::tan(th);
+        const double t = tangent.at(th);
         x_last = x;
         tan_last = t;
         double rel = dtw * t, drel = dtw * (1.0 + t * t) * dth;
@@ -395,12 +440,15 @@ class ContactPointTransientModel final : public TransientTireModel {
         elasto_plastic::add_step_residual(ep, x, dt, dt * an * h, gx, dg);
         return gx;
       };
-      d = solve_bracketed(g, c.d_peak_m, yn, std::min(yn, c.d_top_m), c.d_top_m);
+      // Newton from the previous deflection when it is past the peak on this side (the new one is
+      // dt times its rate away: about one Newton step fewer than from the explicit predictor yn).
+      const double x0 = dn_prev > c.d_peak_m ? std::min({dn_prev, yn, c.d_top_m}) : std::min(yn, c.d_top_m);
+      d = solve_bracketed(g, c.d_peak_m, yn, x0, c.d_top_m);
     }
     double dth = 0.0;
     const double th = post_peak_theta(c, theta_pk, d, dth);
     r.d_m = sgn * d;
-    r.tangent = sgn * (d == x_last ? tan_last : std::tan(th));
+    r.tangent = sgn * (d == x_last ? tan_last : tangent.at(th));
     r.slip = c.axis == Axis::kLateral ? sgn * th : r.tangent;
   }
 
@@ -410,11 +458,12 @@ class ContactPointTransientModel final : public TransientTireModel {
                                              LoadCharacteristicsCache& cache) const {
     if (cache.model != &steady_ || cache.fz_N != fz || cache.mu != mu ||
         cache.load_sensitivity != pure.load_sensitivity) {
-      cache.ch = steady_.characteristics(fz, mu, pure);
+      cache.has_mf_curves = steady_.characteristics_and_mf_curves(fz, mu, pure, cache.ch, cache.mf_curves);
       cache.model = &steady_;
       cache.fz_N = fz;
       cache.mu = mu;
       cache.load_sensitivity = pure.load_sensitivity;
+      cache.axis_update = {};
     }
     return cache.ch;
   }
@@ -436,16 +485,19 @@ class ContactPointTransientModel final : public TransientTireModel {
     pure.turn_slip = false;
     SlipCharacteristics ch;
     if (loaded) ch = characteristics(fz, mu, pure, cache);
-    const AxisCurve lat = make_axis(Axis::kLateral, p_.lateral.carcass_stiffness_N_per_m,
-                                    ch.cornering_stiffness_N_per_rad, ch.peak_fy_N, ch.peak_alpha_rad,
-                                    ch.peak_tan_alpha, loaded,
-                                    opt.nonlinear_relaxation);
-    const AxisCurve lon = make_axis(Axis::kLongitudinal, p_.longitudinal.carcass_stiffness_N_per_m,
-                                    ch.slip_stiffness_N, ch.peak_fx_N, ch.peak_kappa, 0.0, loaded,
-                                    opt.nonlinear_relaxation);
+    const mf::MfPureSlipCurves* mf_curves = loaded && cache.has_mf_curves ? &cache.mf_curves : nullptr;
+    AxisCurve lat = make_axis(Axis::kLateral, p_.lateral.carcass_stiffness_N_per_m,
+                              ch.cornering_stiffness_N_per_rad, ch.peak_fy_N, ch.peak_alpha_rad,
+                              ch.peak_tan_alpha, loaded, opt.nonlinear_relaxation);
+    AxisCurve lon = make_axis(Axis::kLongitudinal, p_.longitudinal.carcass_stiffness_N_per_m,
+                              ch.slip_stiffness_N, ch.peak_fx_N, ch.peak_kappa, 0.0, loaded,
+                              opt.nonlinear_relaxation);
+    lat.mf_curves = mf_curves;
+    lon.mf_curves = mf_curves;
 
-    const AxisState ax = solve_axis(lon, s0.u_m(), -vsx, w, dt, fz, mu, kin.vcx_mps, pure);
-    const AxisState ay = solve_axis(lat, s0.v_m(), -vsy, w, dt, fz, mu, kin.vcx_mps, pure);
+    AxisState ax, ay;
+    solve_axis_kept(lon, s0.u_m(), -vsx, w, dt, fz, mu, kin.vcx_mps, pure, loaded ? &cache.axis_update[0] : nullptr, ax);
+    solve_axis_kept(lat, s0.v_m(), -vsy, w, dt, fz, mu, kin.vcx_mps, pure, loaded ? &cache.axis_update[1] : nullptr, ay);
     s1.u_m() = ax.d_m;
     s1.v_m() = ay.d_m;
     rates.u_m() = ax.rate;
@@ -469,7 +521,8 @@ class ContactPointTransientModel final : public TransientTireModel {
 
     // Spin: turn slip for the steady model and the twist (elastic bore moment) at low speed.
     const double fade_speed = std::max(p_.low_speed_damping_fade_mps, kMinFadeSpeed_mps);
-    const double omega_z = kin.yaw_rate_radps - kin.spin_radps * std::sin(kin.gamma_rad);
+    const double omega_z =
+        kin.gamma_rad == 0.0 ? kin.yaw_rate_radps : kin.yaw_rate_radps - kin.spin_radps * std::sin(kin.gamma_rad);
     double phi = 0.0, twist_moment = 0.0;
     s1.twist_rad() = s0.twist_rad();
     rates.twist_rad() = 0.0;
@@ -500,7 +553,14 @@ class ContactPointTransientModel final : public TransientTireModel {
     in.fz_N = fz;
     in.mu = mu;
     in.vcx_mps = kin.vcx_mps;
-    ForceMoment f = steady_force(in, opt.steady);
+    // The slip tangent and the pure lateral curve there are known from the lateral update (not
+    // with ply steer: the steady model then sees another slip angle).
+    SlipHints hints;
+    if (!opt.ply_steer_conicity) {
+      hints.tan_alpha = ay.tangent;
+      hints.pure_fy_N = ay.curve_force_N;
+    }
+    ForceMoment f = steady_force(in, opt.steady, hints);
 
     if (opt.low_speed_damping) {
       const double speed = std::sqrt(kin.vcx_mps * kin.vcx_mps + kin.vcy_mps * kin.vcy_mps);

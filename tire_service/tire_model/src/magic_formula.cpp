@@ -1,6 +1,7 @@
 // Magic Formula 6.1 (see magic_formula.hpp for the equations' sources and sign mapping).
 // Internally everything is computed in the .tir (ISO-W) frame; evaluate() maps the result.
 #include "deckhand/tire_model/magic_formula.hpp"
+#include "deckhand/tire_model/magic_formula_curve.hpp"
 #include "deckhand/numeric/constants.hpp"
 
 #include <algorithm>
@@ -20,48 +21,18 @@ constexpr double kMinRadiusFraction = 0.5;   // effective rolling radius kept >=
 constexpr int kPeakNewtonIterations = 60;
 constexpr double kPeakNewtonStepTolerance = 1e-8;   // relative Newton step at which the peak solve stops
 
+using mf::cos_atan;
+using mf::Curve;
+using mf::mf_cos;
+using mf::mf_sin;
+using mf::mf_u;
+
 inline double sgn_pos(double x) { return x >= 0.0 ? 1.0 : -1.0; }
-inline double cos_atan(double x) { return 1.0 / std::sqrt(1.0 + x * x); }
 inline double sq(double x) { return x * x; }
 // cos(atan(coefficient * x)), 1 without work when the coefficient is 0 (neutral).
 inline double cos_atan_scaled(double coefficient, double x) {
   return coefficient == 0.0 ? 1.0 : cos_atan(coefficient * x);
 }
-
-// u = B x - E (B x - atan(B x)), the Magic Formula's inner argument (E = 0 skips an atan).
-inline double mf_u(double bx, double E) { return E == 0.0 ? bx : bx - E * (bx - std::atan(bx)); }
-// Magic Formula curve D sin(C atan(u)); C = 1 uses sin(atan(u)) = u / sqrt(1 + u^2).
-inline double mf_sin(double B, double C, double D, double E, double x) {
-  const double u = mf_u(B * x, E);
-  return C == 1.0 ? D * u * cos_atan(u) : D * std::sin(C * std::atan(u));
-}
-// Weighting curve cos(C atan(u)); C = 1 uses cos(atan(u)) = 1 / sqrt(1 + u^2).
-inline double mf_cos(double B, double C, double E, double x) {
-  const double u = mf_u(B * x, E);
-  return C == 1.0 ? cos_atan(u) : std::cos(C * std::atan(u));
-}
-// d/dx of mf_sin.
-inline double mf_sin_slope(double B, double C, double D, double E, double x) {
-  const double bx = B * x;
-  const double u = mf_u(bx, E);
-  const double du = B * (1.0 - E + E / (1.0 + bx * bx));
-  return D * std::cos(C * std::atan(u)) * C / (1.0 + u * u) * du;
-}
-
-// One branch of a Magic Formula curve: y = D sin(C atan(B x - E (..))) + SV, x = slip + SH.
-struct Curve {
-  double B = 0, C = 0, D = 0, E_pos = 0, E_neg = 0, SH = 0, SV = 0;
-  double E(double x) const { return x >= 0.0 ? E_pos : E_neg; }
-  double value(double slip) const {
-    const double x = slip + SH;
-    return mf_sin(B, C, D, E(x), x) + SV;
-  }
-  double slope(double slip) const {
-    const double x = slip + SH;
-    if (x == 0.0) return B * C * D;   // u = 0: cos(C atan 0) = 1, du/dx = B (no atan, no cos)
-    return mf_sin_slope(B, C, D, E(x), x);
-  }
-};
 
 // Root z > 0 of g(z) = z (1 - E) + E atan(z) - u* (u* = tan(pi / (2 C))): the B x of a curve's
 // extreme. Not for E >= 1 with u* >= pi/2 (no extreme).
@@ -181,8 +152,20 @@ class MagicFormulaModel final : public SteadyStateModel {
   }
 
   ForceMoment evaluate(const SlipInputs& in, const SteadyStateOptions& opt) const override {
+    return evaluate_with_hints(in, opt, SlipHints{});
+  }
+
+  ForceMoment evaluate_with_hints(const SlipInputs& in, const SteadyStateOptions& opt,
+                                  const SlipHints& hints) const override {
     const double fz = in.fz_N;
     if (!(fz > 0.0)) return {};
+    // The hints in the ISO-W frame at the load evaluate_iso works at (Fy_MF = -Fy; the pure curve
+    // is the same rolling backward, and scales with Fz / Fz0 without load sensitivity).
+    IsoHints h;
+    if (std::abs(in.alpha_rad) <= kPi / 2) {
+      h.tan_alpha = hints.tan_alpha;
+      h.fy0_gamma0 = opt.load_sensitivity ? -hints.pure_fy_N : -hints.pure_fy_N * (fz0_ / fz);
+    }
     // Rolling backward: the tire turned round (see magic_formula.hpp), evaluated rolling forward.
     const bool backward = in.vcx_mps < 0.0;
     SlipInputs s = in;
@@ -192,9 +175,9 @@ class MagicFormulaModel final : public SteadyStateModel {
     }
     ForceMoment r;
     if (opt.load_sensitivity) {
-      r = evaluate_iso(s, fz, opt.turn_slip);
+      r = evaluate_iso(s, fz, opt.turn_slip, h);
     } else {
-      r = evaluate_iso(s, fz0_, opt.turn_slip);
+      r = evaluate_iso(s, fz0_, opt.turn_slip, h);
       const double k = fz / fz0_;
       r.fx_N *= k;
       r.fy_N *= k;
@@ -210,35 +193,46 @@ class MagicFormulaModel final : public SteadyStateModel {
   // Pure-slip curves: at kappa = 0 (alpha = 0) the combined-slip weights are exactly 1 and
   // SVyk = 0, and with gamma = phi = 0 the lateral curve is lateral_curve_gamma0: one curve value.
   // Rolling backward (the turned tire): Fy(alpha) as forward, Fx(kappa) = -Fx_forward(-kappa).
+  // The curves and their frame mapping: mf::MfPureSlipCurves (our Fy = -Fy_MF; 4.E3 for Vcx > 0).
   double pure_lateral_force_at_tangent_N(double tan_alpha, double fz_N, double mu, double /*vcx_mps*/,
                                          const SteadyStateOptions& opt) const override {
     if (!(fz_N > 0.0)) return 0.0;
-    const double fz = opt.load_sensitivity ? fz_N : fz0_;
-    const double scale = opt.load_sensitivity ? 1.0 : fz_N / fz0_;
-    const double dfz = (fz - fz0_) / fz0_;
-    const Curve cy = lateral_curve_gamma0(fz, dfz, std::max(mu, 0.0) * inv_ref_mu_, kya_gamma0(fz));
-    const double alpha_s = tangent_ ? tan_alpha : std::atan(tan_alpha);   // 4.E3, Vcx > 0
-    return -cy.value(alpha_s) * scale;   // our Fy = -Fy_MF
+    mf::MfPureSlipCurves c;
+    pure_curves(fz_N, mu, opt, true, false, c);
+    return c.lateral_force(tan_alpha);
   }
   double pure_longitudinal_force_N(double kappa, double fz_N, double mu, double vcx_mps,
                                    const SteadyStateOptions& opt) const override {
     if (!(fz_N > 0.0)) return 0.0;
-    const double fz = opt.load_sensitivity ? fz_N : fz0_;
-    const double scale = opt.load_sensitivity ? 1.0 : fz_N / fz0_;
-    const double dfz = (fz - fz0_) / fz0_;
-    const double d = vcx_mps < 0.0 ? -1.0 : 1.0;
-    return d * longitudinal_curve(fz, dfz, std::max(mu, 0.0) * inv_ref_mu_, 0.0, 1.0).value(d * kappa) * scale;
+    mf::MfPureSlipCurves c;
+    pure_curves(fz_N, mu, opt, false, true, c);
+    return c.longitudinal_force(kappa, vcx_mps);
+  }
+  bool pure_slip_curves_mf(double fz_N, double mu, const SteadyStateOptions& opt,
+                           mf::MfPureSlipCurves& out) const override {
+    if (!(fz_N > 0.0)) return false;
+    pure_curves(fz_N, mu, opt, true, true, out);
+    return true;
   }
 
   SlipCharacteristics characteristics(double fz_N, double mu, const SteadyStateOptions& opt) const override {
     SlipCharacteristics ch;
-    if (!(fz_N > 0.0)) return ch;
+    mf::MfPureSlipCurves c;
+    characteristics_and_mf_curves(fz_N, mu, opt, ch, c);
+    return ch;
+  }
+
+  bool characteristics_and_mf_curves(double fz_N, double mu, const SteadyStateOptions& opt, SlipCharacteristics& ch,
+                                     mf::MfPureSlipCurves& curves) const override {
+    ch = SlipCharacteristics{};
+    if (!(fz_N > 0.0)) return false;
+    pure_curves(fz_N, mu, opt, true, true, curves);
     const double fz = opt.load_sensitivity ? fz_N : fz0_;
-    const double scale = opt.load_sensitivity ? 1.0 : fz_N / fz0_;
+    const double scale = curves.scale;
     const double lmu = std::max(mu, 0.0) * inv_ref_mu_;
     const double dfz = (fz - fz0_) / fz0_;
-    const Curve cy = lateral_curve_gamma0(fz, dfz, lmu, kya_gamma0(fz));
-    const Curve cx = longitudinal_curve(fz, dfz, lmu, 0.0, 1.0);
+    const Curve& cy = curves.lateral;
+    const Curve& cx = curves.longitudinal;
     // Closed form: d/dalpha at alpha = 0 (d tan(alpha)/d alpha = 1); our Fy = -Fy_MF.
     const double cy_slope0 = cy.slope(0.0);
     ch.cornering_stiffness_N_per_rad = -cy_slope0 * scale;
@@ -262,10 +256,22 @@ class MagicFormulaModel final : public SteadyStateModel {
       ch.peak_fx_N = std::abs(cx.value(1.0)) * scale;
       ch.peak_kappa = 1.0;
     }
-    return ch;
+    return true;
   }
 
  private:
+  // The pure-slip curves at (fz_N > 0, mu): the lateral and/or the longitudinal one.
+  void pure_curves(double fz_N, double mu, const SteadyStateOptions& opt, bool lateral, bool longitudinal,
+                   mf::MfPureSlipCurves& c) const {
+    const double fz = opt.load_sensitivity ? fz_N : fz0_;
+    c.scale = opt.load_sensitivity ? 1.0 : fz_N / fz0_;
+    c.lateral_takes_angle = !tangent_;
+    const double dfz = (fz - fz0_) / fz0_;
+    const double lmu = std::max(mu, 0.0) * inv_ref_mu_;
+    if (lateral) c.lateral = lateral_curve_gamma0(fz, dfz, lmu, kya_gamma0(fz));
+    if (longitudinal) c.longitudinal = longitudinal_curve(fz, dfz, lmu, 0.0, 1.0);
+  }
+
   // Pure longitudinal curve (4.E9-4.E18) at camber gamma* and turn-slip factor zeta1.
   Curve longitudinal_curve(double fz, double dfz, double lmu, double gamma_s, double zeta1) const {
     Curve c;
@@ -335,7 +341,13 @@ class MagicFormulaModel final : public SteadyStateModel {
 
   // Full MF 6.1 at load fz rolling forward (in.vcx_mps >= 0; evaluate() turns a backward-rolling tire
   // round), result in the ISO-W frame. The book's sgn(Vcx) factors are therefore all +1.
-  ForceMoment evaluate_iso(const SlipInputs& in, double fz, bool turn_slip) const {
+  // SlipHints in the ISO-W frame at evaluate_iso's load (NaN: compute).
+  struct IsoHints {
+    double tan_alpha = SlipHints::kUnknown;
+    double fy0_gamma0 = SlipHints::kUnknown;   // Fy0 at gamma = 0, phi = 0 (4.E74's Fy0)
+  };
+
+  ForceMoment evaluate_iso(const SlipInputs& in, double fz, bool turn_slip, const IsoHints& hints) const {
     const double lmu = std::max(in.mu, 0.0) * inv_ref_mu_;
     const double lmuy = p_.LMUY * lmu;   // lambda*_muy = lambda'_muy (Amu = 1)
     const double dfz = (fz - fz0_) / fz0_;
@@ -345,10 +357,10 @@ class MagicFormulaModel final : public SteadyStateModel {
     const double gamma = in.gamma_rad;
     double alpha_s, cos_alpha, gamma_s;
     if (tangent_) {
-      const double tan_alpha = std::tan(alpha);
+      const double tan_alpha = std::isnan(hints.tan_alpha) ? std::tan(alpha) : hints.tan_alpha;
       alpha_s = tan_alpha;                           // 4.E3
       cos_alpha = cos_atan(tan_alpha);               // cos(alpha) >= 0 for |alpha| <= pi/2
-      gamma_s = std::sin(gamma);                     // 4.E4
+      gamma_s = gamma == 0.0 ? gamma : std::sin(gamma);   // 4.E4 (sin(+-0) = +-0 without the call)
     } else {                                         // MfSlipArguments::angle
       alpha_s = alpha;
       cos_alpha = std::cos(alpha);
@@ -418,12 +430,15 @@ class MagicFormulaModel final : public SteadyStateModel {
     const double e0y = (p_.PEY1 + p_.PEY2 * dfz) * p_.LEY;
     cy.E_pos = std::min(e0y * (1.0 + p_.PEY5 * gamma_s2 - (p_.PEY3 + p_.PEY4 * gamma_s)), 1.0);   // 4.E24
     cy.E_neg = std::min(e0y * (1.0 + p_.PEY5 * gamma_s2 + (p_.PEY3 + p_.PEY4 * gamma_s)), 1.0);
-    const double fy0 = cy.value(alpha_s);
-
-    // Fy0 at gamma = 0, phi = 0 (for Mz', 4.E32 / 4.E74).
+    // Without camber and turn slip this is the gamma = 0 pure curve: the hint, when given.
     const bool same_as_gamma0 = !turn_slip && gamma == 0.0;
-    const Curve cy0 = same_as_gamma0 ? cy : lateral_curve_gamma0(fz, dfz, lmu, kya0);
-    const double fy0_g0 = same_as_gamma0 ? fy0 : cy0.value(alpha_s);
+    const bool hinted = !std::isnan(hints.fy0_gamma0);
+    const double fy0 = same_as_gamma0 && hinted ? hints.fy0_gamma0 : cy.value(alpha_s);
+
+    // Fy0 at gamma = 0, phi = 0 (for Mz', 4.E32 / 4.E74). (MF 5.2 takes the trail on Fy instead.)
+    const double fy0_g0 = mf52_ || same_as_gamma0 ? fy0
+                          : hinted                ? hints.fy0_gamma0
+                                                  : lateral_curve_gamma0(fz, dfz, lmu, kya0).value(alpha_s);
 
     // ---- combined slip Fx (4.E50-4.E57) ----
     double gxa = 1.0;
@@ -432,8 +447,8 @@ class MagicFormulaModel final : public SteadyStateModel {
       const double cxa = p_.RCX1;
       const double exa = std::min(p_.REX1 + p_.REX2 * dfz, 1.0);
       const double shxa = p_.RHX1;
-      const double g0 = shxa != 0.0 ? mf_cos(bxa, cxa, exa, shxa) : 1.0;
-      gxa = mf_cos(bxa, cxa, exa, alpha_s + shxa) / g0;
+      gxa = mf_cos(bxa, cxa, exa, alpha_s + shxa);
+      if (shxa != 0.0) gxa /= mf_cos(bxa, cxa, exa, shxa);   // G0 = 1 without the shift
     }
     const double fx = gxa * fx0;
 
@@ -444,8 +459,8 @@ class MagicFormulaModel final : public SteadyStateModel {
       const double cyk = p_.RCY1;
       const double eyk = std::min(p_.REY1 + p_.REY2 * dfz, 1.0);
       const double shyk = p_.RHY1 + p_.RHY2 * dfz;
-      const double g0 = shyk != 0.0 ? mf_cos(byk, cyk, eyk, shyk) : 1.0;
-      gyk = mf_cos(byk, cyk, eyk, kappa + shyk) / g0;
+      gyk = mf_cos(byk, cyk, eyk, kappa + shyk);
+      if (shyk != 0.0) gyk /= mf_cos(byk, cyk, eyk, shyk);
     }
     double svyk = 0.0;
     if (p_.RVY1 != 0.0 || p_.RVY2 != 0.0 || p_.RVY3 != 0.0) {

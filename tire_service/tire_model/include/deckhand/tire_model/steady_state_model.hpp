@@ -5,8 +5,10 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <string_view>
 
+#include "deckhand/tire_model/magic_formula_curve.hpp"
 #include "deckhand/tire_model/tire_types.hpp"
 
 namespace deckhand::tire_model {
@@ -16,6 +18,17 @@ namespace deckhand::tire_model {
 struct SteadyStateOptions {
   bool load_sensitivity = true;   // off: F(slip, Fz) = (Fz / Fz0) * F(slip, Fz0) for Fx, Fy and Mz (every model): the curve shape at Fz0, scaled linearly with load
   bool turn_slip = false;         // off: phi is ignored (treated as 0)
+};
+
+// What a caller may already know of an operating point (a transient model after its curve
+// inversion), so that evaluate_with_hints() need not compute it again. NaN: not known. Each value
+// must be what the model itself would compute at that SlipInputs/options, to rounding.
+struct SlipHints {
+  static constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
+  double tan_alpha = kUnknown;   // tan(in.alpha_rad)
+  // pure_lateral_force_at_tangent_N(tan(in.alpha_rad), in.fz_N, in.mu, in.vcx_mps, opt): the pure
+  // lateral curve at this slip angle (kappa, camber and turn slip zero).
+  double pure_fy_N = kUnknown;
 };
 
 class SteadyStateModel {
@@ -28,6 +41,14 @@ class SteadyStateModel {
   // Combined-slip force and moment at the operating point. Must be finite for any
   // finite input with fz_N >= 0, mu >= 0, |alpha| <= pi/2, kappa >= -1.
   virtual ForceMoment evaluate(const SlipInputs& in, const SteadyStateOptions& opt) const = 0;
+
+  // evaluate() given what the caller already knows of the point (SlipHints); equals evaluate() to
+  // rounding. The default ignores the hints; the Magic Formula uses both (no tan(alpha), and the
+  // gamma = 0 pure curve of its aligning moment, 4.E74, is the hint).
+  virtual ForceMoment evaluate_with_hints(const SlipInputs& in, const SteadyStateOptions& opt,
+                                          const SlipHints& /*hints*/) const {
+    return evaluate(in, opt);
+  }
 
   // Stiffnesses and peaks of the pure-slip curves at (fz, mu), camber and turn slip zero.
   // Transient models call it once per step: a model should make it cheap (closed forms).
@@ -62,6 +83,23 @@ class SteadyStateModel {
     SteadyStateOptions o = opt;
     o.turn_slip = false;
     return evaluate(in, o).fx_N;
+  }
+
+  // The two pure-slip curves above at (fz_N, mu) in Magic Formula form (magic_formula_curve.hpp),
+  // when the model's are Magic Formula curves: then a transient model may evaluate them inline in
+  // its inversion (same values bit for bit, no virtual call, no per-call set-up). false: not
+  // available (the default; also at fz_N <= 0).
+  virtual bool pure_slip_curves_mf(double /*fz_N*/, double /*mu*/, const SteadyStateOptions& /*opt*/,
+                                   mf::MfPureSlipCurves& /*out*/) const {
+    return false;
+  }
+
+  // characteristics() and pure_slip_curves_mf() in one call (a model shares their set-up);
+  // returns what pure_slip_curves_mf() returns.
+  virtual bool characteristics_and_mf_curves(double fz_N, double mu, const SteadyStateOptions& opt,
+                                             SlipCharacteristics& ch, mf::MfPureSlipCurves& curves) const {
+    ch = characteristics(fz_N, mu, opt);
+    return pure_slip_curves_mf(fz_N, mu, opt, curves);
   }
 
   // Effective rolling radius at load fz (m).
