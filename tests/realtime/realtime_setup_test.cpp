@@ -18,6 +18,21 @@
 namespace deckhand::realtime {
 namespace {
 
+// AddressSanitizer's runtime intercepts mlockall/munlockall as no-ops that return 0
+// (compiler-rt: "AddressSanitizer ignores mlock/mlockall/munlock/munlockall"), so in an
+// ASan build "locked" cannot be checked: nothing is locked and no limit refuses it.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kMlockIsANoOp = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kMlockIsANoOp = true;
+#else
+constexpr bool kMlockIsANoOp = false;
+#endif
+#else
+constexpr bool kMlockIsANoOp = false;
+#endif
+
 // Locked memory of this process from /proc/self/status (kB), -1 if unknown.
 long locked_kb() {
   std::ifstream in("/proc/self/status");
@@ -55,7 +70,7 @@ TEST(RealtimeSetup, ReportsWhatTheSystemActuallyGrantedAndUndoesIt) {
     EXPECT_NE(r.fifo_errno, 0);
   }
   EXPECT_EQ(r.memory_locked, r.memory_lock_errno == 0);
-  if (r.memory_locked) {
+  if (r.memory_locked && !kMlockIsANoOp) {
     EXPECT_GT(locked_kb(), 0);
   }
   EXPECT_GE(r.stack_prefaulted_bytes, req.prefault_stack_bytes / 2);
@@ -87,11 +102,11 @@ TEST(RealtimeSetup, UnprivilegedItIsRefusedWithOneWarningAndDoesNotThrow) {
       _exit(12);
     }
     if (r.fifo || r.fifo_errno != EPERM) _exit(13);
-    if (r.memory_locked || r.memory_lock_errno == 0) _exit(14);
+    if (!kMlockIsANoOp && (r.memory_locked || r.memory_lock_errno == 0)) _exit(14);
     const auto lines = sink->last_formatted();
     if (lines.size() != 1) _exit(15);
     if (lines[0].find("warning") == std::string::npos || lines[0].find("no SCHED_FIFO") == std::string::npos ||
-        lines[0].find("memory not locked") == std::string::npos) {
+        (!kMlockIsANoOp && lines[0].find("memory not locked") == std::string::npos)) {
       _exit(16);
     }
     if (r.stack_prefaulted_bytes == 0) _exit(17);
