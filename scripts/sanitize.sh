@@ -42,7 +42,10 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDECKHAND_SANITIZE=add
 checked="config_tests config_plausible_no_alloc_test tire_model_tests tire_io_tests tire_fit_tests
   tire_fit_detail_tests report_tests workbench_test sim_core_test dds_slot_tests dds_tests
   dds_alloc_tests mcap_test record_unit_test replay_unit_test cli_bad_input_test sim_core_node_test
-  fuzz_tir_replay fuzz_tire_yaml_replay fuzz_rig_csv_replay fuzz_sidecar_yaml_replay fuzz_measurement_csv_replay"
+  idl_tests allocation_counter_test numeric_test measurement_test security_files_tests rsd_terminal_test
+  rsd_control_test station_bridge_test frame_path_allocation_test sim_commands_test realtime_test
+  fuzz_tir_replay fuzz_tire_yaml_replay fuzz_rig_csv_replay fuzz_sidecar_yaml_replay fuzz_measurement_csv_replay
+  fuzz_vehicle_yaml_replay fuzz_scenario_yaml_replay"
 if [ "${SANITIZE_TARGETS:-}" = checked ]; then
   SANITIZE_TARGETS=$checked
 fi
