@@ -201,16 +201,20 @@ TEST_F(NetnsCore, TireServiceInAnotherNamespaceLinkDelayedThenLossyCoreKeepsItsF
                               kCoreIp);
   const std::string log_file = path("sim_core_3.log");
 
-  // The run's clock: the first status line is printed at t = 1 s.
+  // The run's clock: the first status line comes one wall second after the start, at
+  // simulated t = 1.0 s when every frame kept its deadline, a little less when the start
+  // skipped frames (a loaded machine; 0.9 s seen under AddressSanitizer).
   const auto give_up = Clock::now() + std::chrono::seconds(20);
-  while (read_file(log_file).find("t = 1.0 s") == std::string::npos) {
+  std::vector<Status> first;
+  while ((first = status_lines(read_file(log_file))).empty()) {
     ASSERT_LT(Clock::now(), give_up) << "sim_core never started its run:\n" << read_file(log_file);
     ASSERT_TRUE(set_.running(core)) << read_file(log_file);
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  const auto t1 = Clock::now();  // simulated time 1.0 s
+  const auto t_first = Clock::now();  // simulated time first.front().t_s
+  const double t_first_s = first.front().t_s;
   auto at = [&](double t_s) {
-    std::this_thread::sleep_until(t1 + std::chrono::milliseconds(static_cast<long>((t_s - 1.0) * 1000.0)));
+    std::this_thread::sleep_until(t_first + std::chrono::milliseconds(static_cast<long>((t_s - t_first_s) * 1000.0)));
   };
   at(kDelayOn);
   delay_link();
