@@ -42,7 +42,12 @@ std::string mime_type(const std::filesystem::path& p) {
 
 class WsSession;
 
-struct WebServer::Impl : std::enable_shared_from_this<WebServer::Impl> {
+// Owned by the WebServer alone. Pending handlers and sessions hold a plain pointer: they run
+// only on the I/O thread, which the WebServer joins before it lets go of the Impl; then the
+// io_context (declared before everything that uses it, so destroyed after it) destroys the
+// handlers that never ran, and with them the sessions. (A shared_ptr to the Impl in them was
+// a cycle through the stopped io_context: LeakSanitizer saw every WebServer leak.)
+struct WebServer::Impl {
   WebServerOptions o;
   WebServerHandlers h;
   asio::io_context ioc{1};
@@ -63,8 +68,8 @@ struct WebServer::Impl : std::enable_shared_from_this<WebServer::Impl> {
 // One browser's WebSocket.
 class WsSession : public std::enable_shared_from_this<WsSession> {
  public:
-  WsSession(tcp::socket&& s, std::shared_ptr<WebServer::Impl> server, std::uint64_t id, bool authorized)
-      : ws_(std::move(s)), server_(std::move(server)), id_(id), authorized_(authorized) {}
+  WsSession(tcp::socket&& s, WebServer::Impl* server, std::uint64_t id, bool authorized)
+      : ws_(std::move(s)), server_(server), id_(id), authorized_(authorized) {}
 
   void run(http::request<http::string_body> req) {
     ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
@@ -160,7 +165,7 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   }
 
   websocket::stream<beast::tcp_stream> ws_;
-  std::shared_ptr<WebServer::Impl> server_;
+  WebServer::Impl* server_;  // outlives every session (see WebServer::Impl)
   std::uint64_t id_;
   bool authorized_;
   bool open_ = false;
@@ -177,8 +182,8 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
 // One HTTP connection (keep-alive) until it upgrades to a WebSocket or ends.
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
-  HttpSession(tcp::socket&& s, std::shared_ptr<WebServer::Impl> server)
-      : stream_(std::move(s)), server_(std::move(server)) {}
+  HttpSession(tcp::socket&& s, WebServer::Impl* server)
+      : stream_(std::move(s)), server_(server) {}
   void run() { read(); }
 
  private:
@@ -245,13 +250,13 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   }
 
   beast::tcp_stream stream_;
-  std::shared_ptr<WebServer::Impl> server_;
+  WebServer::Impl* server_;  // outlives every session (see WebServer::Impl)
   beast::flat_buffer buffer_;
   http::request<http::string_body> req_;
 };
 
 void WebServer::Impl::accept() {
-  acceptor.async_accept(asio::make_strand(ioc), [self = shared_from_this()](beast::error_code ec, tcp::socket s) {
+  acceptor.async_accept(asio::make_strand(ioc), [self = this](beast::error_code ec, tcp::socket s) {
     if (ec == asio::error::operation_aborted) return;
     if (!ec) std::make_shared<HttpSession>(std::move(s), self)->run();
     self->accept();
@@ -274,11 +279,11 @@ WebServer::WebServer(const WebServerOptions& options, WebServerHandlers handlers
                              ": " + ec.message());
   }
   impl_->accept();
-  impl_->thread = std::thread([impl = impl_] { impl->ioc.run(); });
+  impl_->thread = std::thread([impl = impl_.get()] { impl->ioc.run(); });
 }
 
 WebServer::~WebServer() {
-  asio::post(impl_->ioc, [impl = impl_] {
+  asio::post(impl_->ioc, [impl = impl_.get()] {
     beast::error_code ec;
     impl->acceptor.close(ec);
     auto sessions = impl->sessions;
@@ -292,7 +297,7 @@ std::uint16_t WebServer::port() const { return impl_->acceptor.local_endpoint().
 
 void WebServer::broadcast(std::string text, bool droppable) {
   auto shared = std::make_shared<const std::string>(std::move(text));
-  asio::post(impl_->ioc, [impl = impl_, shared, droppable] {
+  asio::post(impl_->ioc, [impl = impl_.get(), shared, droppable] {
     auto sessions = impl->sessions;  // a queue() may close and erase
     for (auto& [id, s] : sessions) s->queue(shared, droppable);
   });
@@ -300,7 +305,7 @@ void WebServer::broadcast(std::string text, bool droppable) {
 
 void WebServer::send(std::uint64_t session, std::string text) {
   auto shared = std::make_shared<const std::string>(std::move(text));
-  asio::post(impl_->ioc, [impl = impl_, session, shared] {
+  asio::post(impl_->ioc, [impl = impl_.get(), session, shared] {
     const auto it = impl->sessions.find(session);
     if (it != impl->sessions.end()) it->second->queue(shared, false);
   });
