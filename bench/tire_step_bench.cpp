@@ -50,6 +50,25 @@ BENCHMARK_CAPTURE(BM_SteadyState, brush, "brush", false);
 // Default discretisation (rows x elements of brush.hpp) with combined slip and turn slip.
 BENCHMARK_CAPTURE(BM_SteadyState, brush_turn_slip, "brush", true);
 
+// The kinematics of 4 s of a castor-like manoeuvre at 1 kHz (cycled by the benchmarks), made
+// before timing so the figures are the tire step alone.
+constexpr double kManoeuvreDt_s = 1e-3;
+std::vector<ContactKinematics> castor_like_manoeuvre() {
+  constexpr std::size_t kSamples = 4096;
+  std::vector<ContactKinematics> kin(kSamples);
+  for (std::size_t i = 0; i < kSamples; ++i) {
+    const double t = static_cast<double>(i) * kManoeuvreDt_s;
+    ContactKinematics& k = kin[i];
+    k.fz_N = 36000.0;
+    k.mu = 0.9;
+    k.vcx_mps = 0.3 * std::cos(0.7 * t);
+    k.vcy_mps = 0.1 * std::sin(1.3 * t);
+    k.spin_radps = k.vcx_mps / 0.33;
+    k.yaw_rate_radps = 0.2 * std::sin(0.9 * t);
+  }
+  return kin;
+}
+
 // One wheel step at 1 kHz: a castor-like manoeuvre (slip and swivel varying every step).
 // held_load: the caller keeps the load characteristics between steps (LoadCharacteristicsCache;
 // Fz and mu are constant here, as between a wheel step and its sensitivity probes).
@@ -60,21 +79,9 @@ void BM_WheelStep(benchmark::State& state, bool turn_slip, bool held_load) {
   opt.steady.turn_slip = turn_slip;
   TransientState x;
   TransientOutput out;
-  // The kinematics of 4 s of a castor-like manoeuvre at 1 kHz (cycled), made before timing so the
-  // figure is the tire step alone.
-  constexpr double dt_s = 1e-3;
-  constexpr std::size_t kSamples = 4096;
-  std::vector<ContactKinematics> kin(kSamples);
-  for (std::size_t i = 0; i < kSamples; ++i) {
-    const double t = static_cast<double>(i) * dt_s;
-    ContactKinematics& k = kin[i];
-    k.fz_N = 36000.0;
-    k.mu = 0.9;
-    k.vcx_mps = 0.3 * std::cos(0.7 * t);
-    k.vcy_mps = 0.1 * std::sin(1.3 * t);
-    k.spin_radps = k.vcx_mps / 0.33;
-    k.yaw_rate_radps = 0.2 * std::sin(0.9 * t);
-  }
+  constexpr double dt_s = kManoeuvreDt_s;
+  const std::vector<ContactKinematics> kin = castor_like_manoeuvre();
+  const std::size_t kSamples = kin.size();
   std::size_t i = 0;
   LoadCharacteristicsCache cache;
   for (auto _ : state) {
@@ -104,19 +111,9 @@ void BM_WheelStepWithSensitivity(benchmark::State& state) {
   TransientOptions opt;
   opt.steady.turn_slip = true;
   TransientState x;
-  constexpr double dt_s = 1e-3;
-  constexpr std::size_t kSamples = 4096;
-  std::vector<ContactKinematics> kin(kSamples);
-  for (std::size_t i = 0; i < kSamples; ++i) {
-    const double t = static_cast<double>(i) * dt_s;
-    ContactKinematics& k = kin[i];
-    k.fz_N = 36000.0;
-    k.mu = 0.9;
-    k.vcx_mps = 0.3 * std::cos(0.7 * t);
-    k.vcy_mps = 0.1 * std::sin(1.3 * t);
-    k.spin_radps = k.vcx_mps / 0.33;
-    k.yaw_rate_radps = 0.2 * std::sin(0.9 * t);
-  }
+  constexpr double dt_s = kManoeuvreDt_s;
+  const std::vector<ContactKinematics> kin = castor_like_manoeuvre();
+  const std::size_t kSamples = kin.size();
   std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(step_wheel(tire, x, kin[i], opt, dt_s, true));
