@@ -119,16 +119,19 @@ TEST(MagicFormula, FixturePeakLateralFrictionIsPDY1AtNominalLoad) {
   EXPECT_NEAR(c.peak_kappa, num.peak_kappa, 1e-3);
 }
 
+// The three MFeval fixture files (MF 5.2, 6.1, 6.2 keys) and the thesis tire.
+std::vector<MagicFormulaCoefficients> every_fixture_tire() {
+  return {tire_io::read_tir_magic_formula(fixture("52")), tire_io::read_tir_magic_formula(fixture("61")),
+          tire_io::read_tir_magic_formula(fixture("62")), mf_coefficients_from_properties(thesis_tire())};
+}
+
 // The pure-slip accessors are closed forms of their own (the transient model inverts them): they
 // must equal evaluate() at kappa = 0 (alpha = 0), zero camber and spin, to rounding, on every
 // fixture (shifts, E asymmetry, MF 5.2 / 6.2 keys), both rolling directions, with and without load
 // sensitivity, away from the nominal load and friction.
 TEST(MagicFormula, PureSlipCurvesEqualEvaluateAtThatPoint) {
   constexpr double kRoundingTol = 1e-12;   // relative to Fz: the two routes differ in rounding only
-  std::vector<MagicFormulaCoefficients> tires = {tire_io::read_tir_magic_formula(fixture("52")),
-                                                 tire_io::read_tir_magic_formula(fixture("61")),
-                                                 tire_io::read_tir_magic_formula(fixture("62")),
-                                                 mf_coefficients_from_properties(thesis_tire())};
+  const std::vector<MagicFormulaCoefficients> tires = every_fixture_tire();
   for (const auto& mf : tires) {
     const auto m = make_magic_formula_model(data_from(mf));
     for (bool load_sensitivity : {true, false}) {
@@ -202,10 +205,7 @@ TEST(MagicFormula, PureSlipCurvesInMfFormAreThePureSlipForcesBitForBit) {
 // camber and turn slip (a wrong hint moves Mz, or Fy).
 TEST(MagicFormula, HintsOfTheCallerGiveTheUnhintedResultToRounding) {
   constexpr double kRoundingTol = 1e-12;   // relative to Fz (and Fz R0): the routes differ in rounding only
-  std::vector<MagicFormulaCoefficients> tires = {tire_io::read_tir_magic_formula(fixture("52")),
-                                                 tire_io::read_tir_magic_formula(fixture("61")),
-                                                 tire_io::read_tir_magic_formula(fixture("62")),
-                                                 mf_coefficients_from_properties(thesis_tire())};
+  const std::vector<MagicFormulaCoefficients> tires = every_fixture_tire();
   for (const auto& mf : tires) {
     const auto m = make_magic_formula_model(data_from(mf));
     int mz_moved = 0, mz_reads_curve = 0, fy_moved = 0, fy_reads_curve = 0;
