@@ -422,7 +422,8 @@ void run_diagnose(const DiagnoseArgs& a) {
   std::cout << "\n\n" << report::table_to_text(wb::diagnose_table(d)) << "\n";
   if (d.verdict == "none") {
     std::cout << "verdict: nothing is missing";
-    std::cout << (d.within_noise ? " - the remaining error is within the measurement noise" : "") << "\n";
+    std::cout << (d.within_noise ? " - the remaining error is within the measurement noise" : "")
+              << " (confidence " << fmt(100.0 * d.confidence, 3) << " %)\n";
   } else {
     std::cout << "verdict: " << d.verdict << " is missing (confidence " << fmt(100.0 * d.confidence, 3) << " %)\n";
     for (const auto& c : d.candidates) {
@@ -444,6 +445,10 @@ void run_diagnose(const DiagnoseArgs& a) {
       }
       std::cout << "  next: deckhand compare " << a.measurements.front() << " --add '" << c.name << "'\n";
     }
+  }
+  if (d.model_error_tempering < 1.0) {
+    std::cout << "  the confidence is widened by the error no candidate explains (model-error tempering eta "
+              << fmt(d.model_error_tempering, 3) << "; docs/workbench.md, \"Model error in the confidence\")\n";
   }
   if (!d.reason.empty()) std::cout << "reason: " << d.reason << "\n";
   for (const auto& p : d.confounded) {
