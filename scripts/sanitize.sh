@@ -47,7 +47,8 @@ checked="config_tests config_plausible_no_alloc_test tire_model_tests tire_io_te
   fuzz_tir_replay fuzz_tire_yaml_replay fuzz_rig_csv_replay fuzz_sidecar_yaml_replay fuzz_measurement_csv_replay
   fuzz_vehicle_yaml_replay fuzz_scenario_yaml_replay fuzz_model_yaml_replay cyclone_interop_test station_web_server_test
   record_system_test replay_test record_export_test record_export_channels_test workbench_report_test
-  workbench_sim_test translate_tests deckhand sim_core tire_service rsd_controller"
+  workbench_sim_test translate_tests deckhand sim_core tire_service rsd_controller
+  station station_ownership_test station_browser_test"
 if [ "${SANITIZE_TARGETS:-}" = checked ]; then
   SANITIZE_TARGETS=$checked
 fi
