@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <random>
 #include <vector>
 
@@ -540,25 +541,33 @@ TEST(Diagnose, OneParameterPolishFindsAMinimumWithAKink) {
   EXPECT_LE(r.candidates.front().evaluations - lm.candidates.front().evaluations, opt.polish_evaluations + 3);
 }
 
-TEST(Diagnose, OneCandidateFittedWithParallelColumnsMatchesTheSerialFit) {
-  // One candidate and two threads: the finite-difference columns run in parallel; each
-  // column is the same evaluation as in the serial fit, so the fit must be identical.
+// The measurement of Truth{} explained by a 3-parameter candidate "three" (a0..a2 in
+// [-100, 100] N, start 0) whose residual adds deviation(p - kThreeTrue, t) / sigma to Truth{}'s.
+constexpr double kThreeTrue[] = {40.0, -25.0, 60.0};
+wb::Candidate three_parameter_candidate(std::function<double(const std::vector<double>&, double)> deviation) {
   const auto t = times();
   const auto y = measure(Truth{});
-  constexpr double kTrue[] = {40.0, -25.0, 60.0};
   wb::Candidate three;
   three.name = "three";
   for (int j = 0; j < 3; ++j) three.parameters.push_back({"a" + std::to_string(j), "N", -100.0, 100.0, 0.0});
-  const auto shape = [](int j, double ti) { return std::sin(0.05 * (j + 1) * ti + j); };
-  three.residuals = [t, y, shape, kTrue](const std::vector<double>& p, Eigen::VectorXd& r) {
+  three.residuals = [t, y, deviation](const std::vector<double>& p, Eigen::VectorXd& r) {
     r = residual(Truth{}, y);
-    for (std::size_t i = 0; i < t.size(); ++i) {
-      double add = 0.0;
-      for (int j = 0; j < 3; ++j) add += (p[static_cast<std::size_t>(j)] - kTrue[j]) * shape(j, t[i]);
-      r(static_cast<Eigen::Index>(i)) += add / kSigma;
-    }
+    std::vector<double> d(3);
+    for (std::size_t j = 0; j < 3; ++j) d[j] = p[j] - kThreeTrue[j];
+    for (std::size_t i = 0; i < t.size(); ++i) r(static_cast<Eigen::Index>(i)) += deviation(d, t[i]) / kSigma;
     return true;
   };
+  return three;
+}
+
+TEST(Diagnose, OneCandidateFittedWithParallelColumnsMatchesTheSerialFit) {
+  // One candidate and two threads: the finite-difference columns run in parallel; each
+  // column is the same evaluation as in the serial fit, so the fit must be identical.
+  const auto three = three_parameter_candidate([](const std::vector<double>& d, double ti) {
+    double add = 0.0;
+    for (int j = 0; j < 3; ++j) add += d[static_cast<std::size_t>(j)] * std::sin(0.05 * (j + 1) * ti + j);
+    return add;
+  });
   wb::DiagnoseProblem p;
   ASSERT_TRUE(three.residuals({0.0, 0.0, 0.0}, p.baseline_residual));
   p.candidates = {three};
@@ -574,8 +583,8 @@ TEST(Diagnose, OneCandidateFittedWithParallelColumnsMatchesTheSerialFit) {
   ASSERT_EQ(b.candidates.size(), 1u);
   EXPECT_EQ(a.candidates.front().fitted, b.candidates.front().fitted);
   EXPECT_EQ(a.candidates.front().evaluations, b.candidates.front().evaluations);
-  for (int j = 0; j < 3; ++j) EXPECT_NEAR(b.candidates.front().fitted[static_cast<std::size_t>(j)], kTrue[j], 5.0);
-  (void)reported;  // the progress callback's call is not checked here yet (see the report)
+  for (int j = 0; j < 3; ++j) EXPECT_NEAR(b.candidates.front().fitted[static_cast<std::size_t>(j)], kThreeTrue[j], 5.0);
+  EXPECT_EQ(reported, std::vector<std::string>{"1/1 three"});
 }
 
 TEST(Diagnose, SpeculativeFirstColumnLeavesTheFitUnchanged) {
@@ -583,23 +592,10 @@ TEST(Diagnose, SpeculativeFirstColumnLeavesTheFitUnchanged) {
   // cost-only trial run ahead on the second thread: the same fit, evaluation for evaluation,
   // as without; the speculative columns are extra calls of the residual function (answered
   // from a cache like the runner's when Ceres then asks for that Jacobian).
-  const auto t = times();
-  const auto y = measure(Truth{});
-  constexpr double kTrue[] = {40.0, -25.0, 60.0};
-  wb::Candidate three;
-  three.name = "three";
-  for (int j = 0; j < 3; ++j) three.parameters.push_back({"a" + std::to_string(j), "N", -100.0, 100.0, 0.0});
   // Nonlinear in a0 so that the fit takes several iterations and line-search trials.
-  three.residuals = [t, y, kTrue](const std::vector<double>& p, Eigen::VectorXd& r) {
-    r = residual(Truth{}, y);
-    for (std::size_t i = 0; i < t.size(); ++i) {
-      const double ti = t[i];
-      const double add = std::sin(0.002 * (p[0] - kTrue[0]) * ti) * 30.0 + (p[1] - kTrue[1]) * std::cos(0.1 * ti) +
-                         (p[2] - kTrue[2]) * std::sin(0.07 * ti + 1.0);
-      r(static_cast<Eigen::Index>(i)) += add / kSigma;
-    }
-    return true;
-  };
+  const auto three = three_parameter_candidate([](const std::vector<double>& d, double ti) {
+    return std::sin(0.002 * d[0] * ti) * 30.0 + d[1] * std::cos(0.1 * ti) + d[2] * std::sin(0.07 * ti + 1.0);
+  });
   wb::DiagnoseProblem p;
   ASSERT_TRUE(three.residuals({0.0, 0.0, 0.0}, p.baseline_residual));
   p.candidates = {three};
